@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(aclight VERSION 0.1.0 LANGUAGES C CXX)
+
+# aclight: the retail Asheron's Call sky, time of day, fog and Lambert lighting, exactly.
+# Layout and contracts: ../shared/DESIGN.md and docs/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ACLIGHT_BUILD_GL "Build the EGL/OpenGL renderer (aclight_gl)" ON)
+option(ACLIGHT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ACLIGHT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ACLIGHT_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(ACLIGHT_BUILD_TOOLS "Build the aclight command-line program" ON)
+set(ACLIGHT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+include(GNUInstallDirs)
+include(cmake/Embed.cmake)
+
+# The CPU reference must not fuse multiply-adds: the operation order written beside the code is
+# the definition, and the GLSL path (llvmpipe does not fuse either) matches it bit for bit.
+add_compile_options(-ffp-contract=off)
+set(ACLIGHT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+
+if(ACLIGHT_SANITIZE)
+  add_compile_options(-fsanitize=${ACLIGHT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ACLIGHT_SANITIZE})
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(hwy REQUIRED)
+find_package(PNG REQUIRED)
+
+# Core library: no GL dependency. Each area adds its sources in src/<area>/CMakeLists.txt.
+add_library(aclight)
+add_library(aclight::aclight ALIAS aclight)
+target_include_directories(aclight PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(aclight PRIVATE ${ACLIGHT_WARNINGS})
+target_link_libraries(aclight PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json hwy::hwy PUBLIC Threads::Threads)
+
+file(GLOB ACLIGHT_AREAS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
+foreach(area IN LISTS ACLIGHT_AREAS)
+  if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+if(ACLIGHT_BUILD_TOOLS)
+  add_subdirectory(tools/aclight)
+endif()
+
+if(ACLIGHT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # aclight_add_test(NAME src...): one GoogleTest executable per area, cases registered in CTest.
+  function(aclight_add_test name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE aclight GTest::gtest GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+    target_compile_definitions(${name} PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endfunction()
+  file(GLOB ACLIGHT_TEST_AREAS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)
+  foreach(area IN LISTS ACLIGHT_TEST_AREAS)
+    if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt)
+      add_subdirectory(${area})
+    endif()
+  endforeach()
+endif()
+
+if(ACLIGHT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(ACLIGHT_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian packages aclight needs to build, test and demo; only those missing.
+# Idempotent and quiet when nothing is missing. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkgconf git
+  clang libclang-rt-14-dev           # fuzz preset (libFuzzer) and sanitizer runtimes
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libhwy-dev                         # SIMD with dynamic dispatch
+  nlohmann-json3-dev libcli11-dev zlib1g-dev
+  libpng-dev libcairo2-dev fonts-dejavu-core
+  libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL on llvmpipe
+  glslang-tools                      # glslangValidator checks every shader
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+echo "install-deps: installing ${missing[*]}"
+sudo=""
+[[ $(id -u) -ne 0 ]] && sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,12 @@
+# One file per subcommand; each registers itself (command.hpp).
+file(GLOB ACLIGHT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(aclight_cli ${ACLIGHT_CLI_SOURCES})
+set_target_properties(aclight_cli PROPERTIES OUTPUT_NAME aclight)
+target_compile_options(aclight_cli PRIVATE ${ACLIGHT_WARNINGS})
+target_compile_definitions(aclight_cli PRIVATE ACLIGHT_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(aclight_cli PRIVATE aclight nlohmann_json::nlohmann_json)
+if(TARGET aclight_gl)
+  target_link_libraries(aclight_cli PRIVATE aclight_gl)
+  target_compile_definitions(aclight_cli PRIVATE ACLIGHT_HAVE_GL=1)
+endif()
+install(TARGETS aclight_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,13 @@
+// `aclight version`: the library version.
+#include <iostream>
+
+#include "command.hpp"
+
+namespace {
+aclight::cli::CommandRegistrar reg{"version", "print the aclight version", [](CLI::App&) {
+  return aclight::cli::Runner{[] {
+    std::cout << "aclight " << ACLIGHT_VERSION_STRING << "\n";
+    return 0;
+  }};
+}};
+}  // namespace
