@@ -1,0 +1,4 @@
+aclight_add_test(test_lighting
+  presets_test.cpp
+  light_vertex_test.cpp
+  to_byte_test.cpp)

@@ -1,0 +1,53 @@
+// to_byte / to_rgba8: retail's truncating float → byte (spec §4.10 item 3, §0.1 item 5),
+// computed in float (docs/lighting.md "Bytes"). The reference is the x87 evaluation
+// trunc(double(c)·255.0), exact since c has 24 significant bits and 255 has 8.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "aclight/lighting.hpp"
+
+namespace aclight {
+namespace {
+
+int reference_byte(float c) {
+  if (!(c > 0.0f)) return 0;  // NaN, -0, negatives
+  if (c >= 1.0f) return 255;
+  return static_cast<int>(std::trunc(static_cast<double>(c) * 255.0));
+}
+
+TEST(ToByte, WorkedValues) {
+  // spec §4.10 item 3: 1.0 → 255, 0.999 → 254 (truncation, 254.745).
+  EXPECT_EQ(to_byte(1.0f), 255);
+  EXPECT_EQ(to_byte(0.999f), 254);
+  EXPECT_EQ(to_byte(0.0f), 0);
+  EXPECT_EQ(to_byte(0.5f), 127);  // 127.5 truncates
+  EXPECT_EQ(to_byte(-0.0f), 0);
+  EXPECT_EQ(to_byte(-3.0f), 0);
+  EXPECT_EQ(to_byte(7.0f), 255);
+  EXPECT_EQ(to_byte(std::numeric_limits<float>::infinity()), 255);
+  EXPECT_EQ(to_byte(-std::numeric_limits<float>::infinity()), 0);
+  EXPECT_EQ(to_byte(std::numeric_limits<float>::quiet_NaN()), 0);
+  // b2f(c) → byte is lossless for every byte (spec §0.2).
+  for (int b = 0; b < 256; ++b) EXPECT_EQ(to_byte(static_cast<float>(b) * kByteToFloat), b) << b;
+  EXPECT_EQ(to_rgba8(Rgb{1.0f, 0.5f, 0.0f}), (Rgba8{255, 127, 0, 255}));
+}
+
+// Every float in [0, 1] (1,065,353,217 values), against the double reference.
+TEST(ToByte, MatchesDoubleTruncationForEveryFloatInUnitInterval) {
+  const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
+  std::uint64_t mismatches = 0;
+  std::uint32_t first_bad = 0;
+  for (std::uint32_t b = 0; b <= one; ++b) {
+    const float c = std::bit_cast<float>(b);
+    if (to_byte(c) != reference_byte(c)) {
+      if (mismatches++ == 0) first_bad = b;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << "first at bits 0x" << std::hex << first_bad;
+}
+
+}  // namespace
+}  // namespace aclight
