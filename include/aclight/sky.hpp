@@ -3,12 +3,16 @@
 // stateful relight driver whose output is one AtmosphereSnapshot per relight.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "aclight/calendar.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/region.hpp"
+#include "aclight/result.hpp"
 #include "aclight/types.hpp"
 
 namespace aclight {
@@ -46,9 +50,9 @@ struct AtmosphereSnapshot {
   std::string day_group_name;
 
   float ambient_level_raw = 0.0f;  // interpolated amb_bright, before the 0.2 minimum
-  float amb_bright = 0.0f;         // the ambient level the relight uses (min applied, override blended)
-  Color8 amb_color_raw;            // ambient colour bytes, not pre-multiplied
-  Vec3 ambient_color;              // amb_color_raw / 255 * amb_bright
+  float amb_bright = 0.0f;  // the ambient level the relight uses (min applied, override blended)
+  Color8 amb_color_raw;     // ambient colour bytes, not pre-multiplied
+  Vec3 ambient_color;       // amb_color_raw / 255 * amb_bright
 
   float dir_bright = 0.0f;  // |sun|
   Vec3 sun;                 // toward the light, length dir_bright
@@ -59,12 +63,173 @@ struct AtmosphereSnapshot {
   Color8 object_ambient_color{255, 255, 255, 255};
 
   FogState fog;
+  // FOGENABLE as the device would have it (spec §3.3 item 4, §7 item 2): on once a tick ran with
+  // the user's fog option on, even when `fog.enabled` is false (retail keeps the last range).
+  bool fog_on = false;
   std::vector<SkyObjectState> sky_objects;
 
   // The input of make_frame_lighting.
   LightingState lighting() const {
     return LightingState{amb_bright, amb_color_raw, sun, dir_color_raw};
   }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Options. Every field defaults to retail behaviour; each `true` is a NON-RETAIL choice a user
+// makes knowingly (docs/sky.md).
+struct SkyOptions {
+  bool clamped_ratio = false;  // NON-RETAIL: clamp the bracket ratio to [0, 1] (no extrapolation)
+  bool shortest_arc_heading = false;  // NON-RETAIL: lerp dir_heading along the shorter arc
+  bool float_color_lerp = false;      // NON-RETAIL: colour lerp rounded to nearest and clamped to
+                                      // [0, 255] instead of truncated and wrapped mod 256
+};
+
+// ---------------------------------------------------------------------------------------------
+// Day group (spec §2.3, ac-formats §5.3).
+
+// x = (uint32)(1782775218·(d + P·Y) − 1967253934), 32-bit wrapping.
+std::uint32_t day_group_hash(std::int32_t day, std::int32_t days_per_year, std::int32_t year);
+// g = (x·num_groups) >> 32 (exact form of floor(x·2⁻³²·n)); 0 when g >= num_groups or n == 0.
+int present_day_group(std::int32_t day, std::int32_t days_per_year, std::int32_t year,
+                      std::size_t num_groups);
+int present_day_group(const SkyDesc& sky, const CalendarTime& when, std::int32_t days_per_year);
+
+// ---------------------------------------------------------------------------------------------
+// Keyframe bracketing (spec §2.4).
+struct Bracket {
+  std::size_t before = 0;  // index into DayGroup::sky_times
+  std::size_t after = 0;   // keys[0] from the last (or only) key
+  float ratio = 0.0f;      // not clamped (negative before key 0; inf/NaN if last.begin == 1)
+};
+// nullopt when the group has no keyframes (retail returns 0).
+std::optional<Bracket> bracket(const DayGroup& group, float t, const SkyOptions& options = {});
+
+// Per-byte colour lerp of spec §2.5 item 2: low8(trunc((A − B)·r + B)) for R, G, B; alpha 0xFF.
+Color8 lerp_color(Color8 before, Color8 after, float ratio, const SkyOptions& options = {});
+
+// ---------------------------------------------------------------------------------------------
+// Lighting (spec §2.5): ambient level and colour, sun vector (length dir_bright) and colour.
+// No keyframes: ambient 0.3f, colours 0xFFFFFFFF, sun (0.5f, 0, 0.8f).
+LightingState interpolate_lighting(const DayGroup& group, float t, const SkyOptions& options = {});
+
+// Fog (spec §2.6): nullopt unless both bracketing keyframes have world_fog != 0.
+std::optional<FogState> interpolate_fog(const DayGroup& group, float t,
+                                        const SkyOptions& options = {});
+
+// Sky objects (spec §2.7): one CelestialPosition per sky object of the group, with the window,
+// the arc rotation and the replaces of the previous keyframe (lerps need the next keyframe too).
+std::vector<SkyObjectState> sky_objects(const DayGroup& group, float t,
+                                        const SkyOptions& options = {});
+
+// The object ambient intensity of spec §3.4 item 4 / §3.7: float(sqrt(z² + y² + x²)·0.2 + level).
+float object_ambient_intensity(float ambient_level, Vec3 sun);
+
+// Retail LScape minimum ambient level LSCAPE_LIGHT_MINIMUM (spec §3.1).
+inline constexpr float kMinAmbientLevel = 0.2f;
+
+// ---------------------------------------------------------------------------------------------
+// The shared evaluation entry point (CLI `sky`/`light`, render, C API).
+struct Moment {
+  std::optional<double> server_seconds;
+  std::optional<float> t;
+  std::optional<int> group;
+};
+
+// What a light tick at that moment produces: min ambient applied, no override. With t and no
+// group, the day group comes from day 0 of the region's zero year; with server_seconds, from the
+// calendar. With both, the calendar comes from server_seconds and the day fraction from t.
+// Errors: no SkyDesc, no day groups, group out of range, an unusable calendar, neither time given.
+Result<AtmosphereSnapshot> snapshot_at(const Region& region, const Moment& moment,
+                                       const SkyOptions& options = {});
+
+// Fills the snapshot's lighting fields from a LightingState (pre-multiplied colours, |S|, object
+// ambient outdoors).
+void set_snapshot_lighting(AtmosphereSnapshot& snapshot, float ambient_level_raw,
+                           const LightingState& lighting);
+
+// ---------------------------------------------------------------------------------------------
+// SkyClock: the stateful per-frame driver (spec §1.4, §3.2–§3.7, §6.2).
+
+// Server "environs" option values (spec §3.6).
+struct EnvironsOverride {
+  float ambient_level = 0.0f;
+  std::uint32_t ambient_color = 0;  // 0xAARRGGBB
+  std::uint32_t fog_color = 0;
+  float fog_min = 0.0f;
+  float fog_max = 0.0f;
+  bool radar_blanked = false;
+};
+// nullopt for option 0 (override off), for 101–124 (sounds only) and unknown options.
+std::optional<EnvironsOverride> environs_option(int option);
+
+struct SkyClockOptions {
+  SkyOptions sky;
+  bool continuous_relighting = false;  // NON-RETAIL: a tick and a light tick on every advance()
+};
+
+class SkyClock {
+ public:
+  explicit SkyClock(SkyClockOptions options = {});
+
+  // Loads a region (GameTime::UnPack + SkyDesc). Errors when its calendar is unusable; the clock
+  // then stays without a region. Ticks restart immediately (next_tick = next_light_tick = 0).
+  Status set_region(const Region& region);
+  void clear_region();
+  bool has_region() const { return region_.has_value(); }
+
+  struct Update {
+    bool relit = false;   // a light tick ran (set_landscape_lighting was called)
+    bool ticked = false;  // a tick ran (fog evaluated)
+    const AtmosphereSnapshot& snapshot;
+  };
+  // One frame at Timer::cur_time = now (seconds): GameTime::UseTime, then LScape::UseTime.
+  Update advance(double now);
+  const AtmosphereSnapshot& snapshot() const { return snap_; }
+
+  // LScape::SetDay (spec §3.5): pins lighting to t = 0.5 and forces a relight on the next frame.
+  void set_always_daylight(bool on);
+  bool always_daylight() const { return always_daylight_; }
+
+  // Handle_Admin__Environs (spec §3.6). Option 0 turns the override off; 101–124 and unknown
+  // options change nothing (returns false).
+  bool set_environs(int option);
+  void set_override(const EnvironsOverride& values);  // custom values, transition restarts
+  void clear_override();
+  bool override_enabled() const { return override_enabled_; }
+  float override_transition() const { return transition_; }
+
+  // CellManager::ChangePosition (spec §3.7): outdoor (or seen_outside) cells take the landscape
+  // object light, enclosed cells a fixed 0.2 white.
+  void change_cell(bool outdoor_or_seen_outside);
+  // LScape::release_all / reload: while false, LScape::UseTime does nothing (dungeons).
+  void set_landscape_loaded(bool loaded) { landscape_loaded_ = loaded; }
+  // The player's "disable distance fog" option (m_fFogEnabled, spec §3.3 item 4).
+  void set_fog_enabled(bool on) { fog_enabled_ = on; }
+  // GameTime.TimeZeroDelta (spec §1.1 item 3); forces the hour to be recomputed.
+  void set_time_zero_delta(double seconds);
+
+  double next_tick() const { return next_tick_; }
+  double next_light_tick() const { return next_light_tick_; }
+  const SkyClockOptions& options() const { return options_; }
+
+ private:
+  void light_tick(float t);
+  void fog_tick(float t);
+  void set_landscape_lighting(float level, Color8 acol, Vec3 sun, Color8 scol, float raw, float t);
+
+  SkyClockOptions options_;
+  std::optional<Region> region_;
+  std::optional<CalendarClock> clock_;
+  double time_zero_delta_ = 0.0;
+  double next_tick_ = 0.0;
+  double next_light_tick_ = 0.0;
+  bool always_daylight_ = false;
+  bool landscape_loaded_ = true;
+  bool fog_enabled_ = true;
+  bool override_enabled_ = false;
+  float transition_ = 0.0f;
+  EnvironsOverride override_{};
+  AtmosphereSnapshot snap_;
 };
 
 }  // namespace aclight

@@ -1,0 +1,61 @@
+// Shared --time / --t / --group handling (see moment.hpp).
+#include "moment.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace aclight::cli {
+
+void add_moment_options(CLI::App& app, MomentArgs& args) {
+  CLI::Option_group* when = app.add_option_group("moment", "when to evaluate (exactly one)");
+  when->add_option("--time", args.time, "server time in seconds (through the calendar)");
+  when->add_option("--t", args.t, "day fraction t in [0, 1]");
+  when->require_option(1);
+  app.add_option("--group", args.group, "force day group N (default: the calendar's)");
+}
+
+std::optional<double> parse_double(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<float> parse_float(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);  // decimal → float in one rounding
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+Result<Moment> to_moment(const MomentArgs& args) {
+  Moment m;
+  if (!args.time.empty()) {
+    const std::optional<double> v = parse_double(args.time);
+    if (!v) return Error{ErrorCode::kParse, "--time: '" + args.time + "' is not a finite number"};
+    m.server_seconds = *v;
+  }
+  if (!args.t.empty()) {
+    const std::optional<float> v = parse_float(args.t);
+    if (!v) return Error{ErrorCode::kParse, "--t: '" + args.t + "' is not a finite number"};
+    m.t = *v;
+  }
+  if (!m.server_seconds && !m.t) return Error{ErrorCode::kParse, "give --time S or --t F"};
+  if (!args.group.empty()) {
+    char* end = nullptr;
+    errno = 0;
+    const long g = std::strtol(args.group.c_str(), &end, 10);
+    if (end != args.group.c_str() + args.group.size() || errno != 0 || g < 0 || g > 0x7FFFFFFF) {
+      return Error{ErrorCode::kParse, "--group: '" + args.group + "' is not a day group index"};
+    }
+    m.group = static_cast<int>(g);
+  }
+  return m;
+}
+
+}  // namespace aclight::cli
