@@ -1,0 +1,28 @@
+// CLandBlockStruct::generate (spec retail-behaviour §4.3 item 3) followed by the normal pass of
+// calc_lighting (§4.9 steps 1–2).
+#include <cassert>
+
+#include "terrain/terrain_internal.hpp"
+
+namespace aclight {
+
+TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
+                                 int poly_size, BlockDirection trans_dir) {
+  assert(poly_size == 1 || poly_size == 2 || poly_size == 4 || poly_size == 8);
+  TerrainBlock out;
+  out.block_id = block.id;
+  out.poly_size = poly_size;
+  out.side_cell_count = 8 / poly_size;
+  out.side_vertex_count = out.side_cell_count + 1;
+  detail::construct_vertices(out, block, height_table);
+  // TransAdjust only for 1 < cells < 8 with a direction (§4.3 item 3.4).
+  if (trans_dir != BlockDirection::kInViewerBlock && out.side_cell_count > 1 &&
+      out.side_cell_count < 8) {
+    detail::trans_adjust(out, block, height_table, trans_dir);
+  }
+  detail::construct_polygons(out);
+  compute_planes_and_normals(out);
+  return out;
+}
+
+}  // namespace aclight

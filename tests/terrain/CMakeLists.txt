@@ -1,0 +1,1 @@
+aclight_add_test(test_terrain terrain_test.cpp)
