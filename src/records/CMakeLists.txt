@@ -1,0 +1,1 @@
+target_sources(aclight PRIVATE region_codec.cpp landblock_codec.cpp sky_keyframe.cpp)

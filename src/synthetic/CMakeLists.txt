@@ -1,0 +1,1 @@
+target_sources(aclight PRIVATE synthetic_region.cpp synthetic_landblock.cpp)

@@ -1,0 +1,1 @@
+aclight_add_test(test_json region_json_test.cpp text_codecs_test.cpp)

@@ -1,0 +1,228 @@
+#include "aclight/region.hpp"
+
+#include <gtest/gtest.h>
+
+#include "aclight/synthetic.hpp"
+#include "records/le_bytes.hpp"
+
+namespace aclight {
+namespace {
+
+using test::LeBytes;
+
+// A small region record built field by field from the table in ac-formats §3:
+// header, LandDefs (8 scalars + 256 floats), GameTime (2 hours, 1 week day, 1 season),
+// parts_mask 0x10 | 0x200, SkyDesc with one day group (2 objects, 2 keyframes, 1 replace),
+// and an 8-byte tail.
+struct Built {
+  std::vector<std::uint8_t> bytes;
+  std::size_t version_offset = 0;
+  std::size_t times_count_offset = 0;
+  std::size_t replace_index_offset = 0;
+  std::size_t tail_offset = 0;
+};
+
+Built build_record(std::uint32_t version = 3, std::uint32_t replace_index = 1) {
+  Built out;
+  LeBytes w;
+  w.u32(0x13000000).u32(1);
+  out.version_offset = w.size();
+  w.u32(version).pstr("Dereth");  // 2 + 6 = 8 bytes: no pad
+  w.u32(255).u32(255).f32(24.0f).u32(8).u32(1).f32(200.0f).f32(1000.0f).f32(5.0f);
+  for (int i = 0; i < 256; ++i) w.f32(static_cast<float>(i) * 2.0f);
+  w.f64(3600.0).u32(10).f32(7620.0f).u32(360).pstr("P.Y.");  // "P.Y." 2 + 4 -> pad 2
+  out.times_count_offset = w.size();
+  w.u32(2).f32(0.0f).u32(1).pstr("Darktide").f32(0.5f).u32(0).pstr("Midsong");
+  w.u32(1).pstr("FirstDay");
+  w.u32(1).u32(0).pstr("Morningthaw");
+  w.u32(0x210);
+  w.f64(3.0).f64(20.0);  // tick sizes
+  w.u32(1);              // one day group
+  w.f32(5.0f).pstr("Sunny");
+  w.u32(2);  // sky objects
+  for (int o = 0; o < 2; ++o) {
+    w.f32(0.25f).f32(0.75f).f32(-23.0f).f32(203.0f).f32(0.0f).f32(0.5f);
+    w.u32(0x01000A48u + o).u32(0).u32(o);
+  }
+  w.u32(2);  // sky times
+  // keyframe 0, no replaces
+  w.f32(0.0f).f32(0.25f).f32(90.0f).f32(0.9f).u32(0xFFDCDCDCu).f32(0.4f).u32(0xFFC864FFu);
+  w.f32(0.0f).f32(400.0f).u32(0xFF171728u).u32(1).u32(0);
+  // keyframe 1, one replace
+  w.f32(0.5f).f32(1.0f).f32(180.0f).f32(60.0f).u32(0xFFFFFFFFu).f32(0.6f).u32(0xFF808080u);
+  w.f32(10.0f).f32(900.0f).u32(0xFF000000u).u32(0).u32(1);
+  out.replace_index_offset = w.size();
+  w.u32(replace_index).u32(0x01002222u).f32(45.0f).f32(50.0f).f32(-1.0f).f32(80.0f);
+  out.tail_offset = w.size();
+  w.u32(0xDEADBEEFu).u32(0x00000001u);
+  out.bytes = w.b;
+  return out;
+}
+
+TEST(RegionDecode, HandBuiltRecordFields) {
+  Built b = build_record();
+  auto r = decode_region(b.bytes);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->id, 0x13000000u);
+  EXPECT_EQ(r->number, 1u);
+  EXPECT_EQ(r->version, 3u);
+  EXPECT_EQ(r->name, "Dereth");
+  EXPECT_EQ(r->land_defs.num_block_length, 255);
+  EXPECT_EQ(r->land_defs.square_length, 24.0f);
+  EXPECT_EQ(r->land_defs.road_width, 5.0f);
+  EXPECT_EQ(r->land_defs.land_height_table[0], 0.0f);
+  EXPECT_EQ(r->land_defs.land_height_table[255], 510.0f);
+  EXPECT_EQ(r->game_time.zero_time_of_year, 3600.0);
+  EXPECT_EQ(r->game_time.zero_year, 10);
+  EXPECT_EQ(r->game_time.day_length, 7620.0f);
+  EXPECT_EQ(r->game_time.days_per_year, 360);
+  EXPECT_EQ(r->game_time.year_spec, "P.Y.");
+  ASSERT_EQ(r->game_time.times_of_day.size(), 2u);
+  EXPECT_EQ(r->game_time.times_of_day[1].start, 0.5f);
+  EXPECT_EQ(r->game_time.times_of_day[0].is_night, 1u);
+  EXPECT_EQ(r->game_time.times_of_day[1].name, "Midsong");
+  ASSERT_EQ(r->game_time.days_of_the_week.size(), 1u);
+  EXPECT_EQ(r->game_time.days_of_the_week[0], "FirstDay");
+  ASSERT_EQ(r->game_time.seasons.size(), 1u);
+  EXPECT_EQ(r->game_time.seasons[0].name, "Morningthaw");
+  EXPECT_EQ(r->parts_mask, 0x210u);
+  ASSERT_TRUE(r->sky.has_value());
+  EXPECT_EQ(r->sky->tick_size, 3.0);
+  EXPECT_EQ(r->sky->light_tick_size, 20.0);
+  ASSERT_EQ(r->sky->day_groups.size(), 1u);
+  const DayGroup& g = r->sky->day_groups[0];
+  EXPECT_EQ(g.chance_of_occur, 5.0f);
+  EXPECT_EQ(g.name, "Sunny");
+  ASSERT_EQ(g.sky_objects.size(), 2u);
+  EXPECT_EQ(g.sky_objects[1].default_gfx_object_id, 0x01000A49u);
+  EXPECT_EQ(g.sky_objects[1].begin_angle, -23.0f);
+  EXPECT_EQ(g.sky_objects[1].tex_velocity_y, 0.5f);
+  EXPECT_EQ(g.sky_objects[1].properties, 1u);
+  ASSERT_EQ(g.sky_times.size(), 2u);
+  // On-disk order (ac-formats §3.8): min/max fog come before the fog colour and flag.
+  EXPECT_EQ(g.sky_times[0].dir_heading, 90.0f);
+  EXPECT_EQ(g.sky_times[0].dir_color, 0xFFDCDCDCu);
+  EXPECT_EQ(g.sky_times[0].amb_bright, 0.4f);
+  EXPECT_EQ(g.sky_times[0].amb_color, 0xFFC864FFu);
+  EXPECT_EQ(g.sky_times[0].max_world_fog, 400.0f);
+  EXPECT_EQ(g.sky_times[0].world_fog_color, 0xFF171728u);
+  EXPECT_EQ(g.sky_times[0].world_fog, 1);
+  EXPECT_EQ(g.sky_times[1].min_world_fog, 10.0f);
+  ASSERT_EQ(g.sky_times[1].sky_obj_replace.size(), 1u);
+  const SkyObjectReplace& rep = g.sky_times[1].sky_obj_replace[0];
+  EXPECT_EQ(rep.object_index, 1u);
+  EXPECT_EQ(rep.gfx_obj_id, 0x01002222u);
+  EXPECT_EQ(rep.rotate, 45.0f);
+  EXPECT_EQ(rep.transparent, 50.0f);
+  EXPECT_EQ(rep.luminosity, -1.0f);
+  EXPECT_EQ(rep.max_bright, 80.0f);
+  EXPECT_EQ(r->tail, (std::vector<std::uint8_t>{0xEF, 0xBE, 0xAD, 0xDE, 1, 0, 0, 0}));
+}
+
+TEST(RegionDecode, EncodeOfDecodeIsExact) {
+  Built b = build_record();
+  auto r = decode_region(b.bytes);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(encode_region(*r), b.bytes);
+}
+
+TEST(RegionDecode, SyntheticRoundTripsExactly) {
+  for (int groups : {0, 1, 20, 200}) {
+    Region region = synthetic_region(groups, 7u + static_cast<std::uint32_t>(groups));
+    std::vector<std::uint8_t> bytes = encode_region(region);
+    auto back = decode_region(bytes);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(*back, region);
+    EXPECT_EQ(encode_region(*back), bytes);
+  }
+}
+
+TEST(RegionDecode, NoSkyBitPutsEverythingInTail) {
+  Built b = build_record();
+  // parts_mask sits 4 bytes before the tick size; clear the sky bit (keep 0x200).
+  std::size_t mask_at = b.times_count_offset;
+  // Walk: find 0x210 after the seasons; it is the only u32 with that value after the calendar.
+  for (std::size_t i = b.times_count_offset; i + 4 <= b.bytes.size(); ++i) {
+    if (b.bytes[i] == 0x10 && b.bytes[i + 1] == 0x02 && b.bytes[i + 2] == 0 &&
+        b.bytes[i + 3] == 0) {
+      mask_at = i;
+      break;
+    }
+  }
+  b.bytes[mask_at] = 0x00;
+  auto r = decode_region(b.bytes);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_FALSE(r->sky.has_value());
+  EXPECT_EQ(r->tail.size(), b.bytes.size() - mask_at - 4);
+  EXPECT_EQ(encode_region(*r), b.bytes);
+}
+
+TEST(RegionDecode, VersionOtherThanThreeIsRejected) {
+  for (std::uint32_t v : {0u, 2u, 4u, 0xFFFFFFFFu}) {
+    Built b = build_record(v);
+    auto r = decode_region(b.bytes);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::kBadVersion);
+    EXPECT_NE(r.error().message.find("byte offset 8"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("0x13000000"), std::string::npos) << r.error().message;
+  }
+}
+
+TEST(RegionDecode, CountLargerThanBytesRemainingIsRejected) {
+  Built b = build_record();
+  // times_of_day count = 0x10000000: each entry needs >= 12 bytes, far beyond the record.
+  b.bytes[b.times_count_offset + 3] = 0x10;
+  auto r = decode_region(b.bytes);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kBadCount);
+  EXPECT_NE(r.error().message.find("byte offset " + std::to_string(b.times_count_offset)),
+            std::string::npos)
+      << r.error().message;
+}
+
+TEST(RegionDecode, StringLongerThanRecordIsRejected) {
+  Built b = build_record();
+  b.bytes[12] = 0xF0;  // name length 0x00F0 + 6... still fits? make it huge:
+  b.bytes[13] = 0xFE;  // 0xFEF0 > remaining
+  auto r = decode_region(b.bytes);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kBadCount);
+  EXPECT_NE(r.error().message.find("byte offset 12"), std::string::npos) << r.error().message;
+}
+
+TEST(RegionDecode, LongStringEscapeIsRead) {
+  // u16 0xFFFF then a u32 length (ac-formats §2): 2 + 4 + 6 = 12 bytes, already aligned.
+  LeBytes w;
+  w.u32(0x13000000).u32(1).u32(3).u16(0xFFFF).u32(6);
+  for (char c : std::string("Dereth")) w.u8(static_cast<std::uint8_t>(c));
+  Built b = build_record();
+  std::vector<std::uint8_t> bytes = w.b;
+  bytes.insert(bytes.end(), b.bytes.begin() + 20, b.bytes.end());  // skip the short name
+  auto r = decode_region(bytes);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->name, "Dereth");
+  EXPECT_EQ(r->land_defs.lblock_length, 8);
+}
+
+TEST(RegionDecode, ReplaceObjectIndexOutOfRangeIsRejected) {
+  Built b = build_record(3, 2);  // the day group has 2 objects: index 2 is out of range
+  auto r = decode_region(b.bytes);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kBadIndex);
+  EXPECT_NE(r.error().message.find("object_index 2"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("byte offset"), std::string::npos) << r.error().message;
+}
+
+TEST(RegionDecode, EveryTruncationIsAnError) {
+  Built b = build_record();
+  for (std::size_t n = 0; n < b.tail_offset; ++n) {
+    std::vector<std::uint8_t> cut(b.bytes.begin(), b.bytes.begin() + static_cast<long>(n));
+    auto r = decode_region(cut);
+    ASSERT_FALSE(r.ok()) << "prefix " << n << " decoded";
+    EXPECT_TRUE(r.error().code == ErrorCode::kTruncated || r.error().code == ErrorCode::kBadCount)
+        << n << ": " << r.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace aclight
