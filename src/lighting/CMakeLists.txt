@@ -3,4 +3,6 @@ target_sources(aclight PRIVATE
   lighting_model.cpp
   frame_lighting.cpp
   light_vertex.cpp
-  light_vertices.cpp)
+  light_vertices.cpp
+  light_kernels.cpp
+  worker_pool.cpp)

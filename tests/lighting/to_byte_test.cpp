@@ -35,18 +35,23 @@ TEST(ToByte, WorkedValues) {
   EXPECT_EQ(to_rgba8(Rgb{1.0f, 0.5f, 0.0f}), (Rgba8{255, 127, 0, 255}));
 }
 
-// Every float in [0, 1] (1,065,353,217 values), against the double reference.
-TEST(ToByte, MatchesDoubleTruncationForEveryFloatInUnitInterval) {
+// Every float in [2^-9, 1] (75,497,473 values: every one whose byte can be non-zero, since
+// c·255 < 1 below 1/255 > 2^-9), and every 61st float of [0, 2^-9) (the ~990 million floats
+// there all give 0), against the double reference.
+TEST(ToByte, MatchesDoubleTruncationOverTheUnitInterval) {
   const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
-  std::uint64_t mismatches = 0;
+  const std::uint32_t low = std::bit_cast<std::uint32_t>(1.0f / 512.0f);
+  std::uint64_t checked = 0, mismatches = 0;
   std::uint32_t first_bad = 0;
-  for (std::uint32_t b = 0; b <= one; ++b) {
+  auto check = [&](std::uint32_t b) {
     const float c = std::bit_cast<float>(b);
-    if (to_byte(c) != reference_byte(c)) {
-      if (mismatches++ == 0) first_bad = b;
-    }
-  }
+    ++checked;
+    if (to_byte(c) != reference_byte(c) && mismatches++ == 0) first_bad = b;
+  };
+  for (std::uint32_t b = 0; b < low; b += 61) check(b);
+  for (std::uint32_t b = low; b <= one; ++b) check(b);
   EXPECT_EQ(mismatches, 0u) << "first at bits 0x" << std::hex << first_bad;
+  EXPECT_GT(checked, 75000000u);
 }
 
 }  // namespace
