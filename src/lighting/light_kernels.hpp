@@ -17,6 +17,8 @@ struct KernelFrame {
   float rr, rg, rb;  // sun_rgb
   float ar, ag, ab;  // ambient_rgb
   float floor, ceiling;
+  float byte_ceiling;  // RGBA8 outputs: min(ceiling, 1), 0 for a NaN ceiling
+  bool non_negative;   // no output channel can be negative (floor, sun_rgb, ambient >= 0)
 };
 KernelFrame kernel_frame(const FrameLighting& f);
 

@@ -35,7 +35,9 @@ std::uint8_t to_byte(float c) {
   // c·256 − k is exact (|result| < 2 and, once k >= 1, c·256 > 1 has an ulp >= 2^-23 which
   // divides k); so c·256 − k >= c decides exactly whether c·255 >= k. Proven over every float
   // in [0, 1] by the test ToByte.MatchesDoubleTruncation*.
-  const float k = std::floor(c * 255.0f);
+  // floor of a non-negative float below 2^31 is its truncation toward zero (cvttss2si: no libm
+  // call; GLSL writes floor()).
+  const float k = static_cast<float>(static_cast<std::int32_t>(c * 255.0f));
   const float rem = c * 256.0f - k;
   const float byte = rem >= c ? k : k - 1.0f;
   return static_cast<std::uint8_t>(byte);
@@ -48,9 +50,8 @@ Rgba8 to_rgba8(Rgb c) {
 namespace {
 constexpr float kInv127 = 0.0078740157f;  // float(1/127) = 0x3C010204
 float snorm8(std::uint32_t bits) {
-  const float v =
-      static_cast<float>(static_cast<std::int8_t>(static_cast<std::uint8_t>(bits))) * kInv127;
-  return v > -1.0f ? v : -1.0f;  // -128 decodes to -1, as GLSL unpackSnorm does
+  // No clamp: -128 (never written by pack_normal) decodes to -128/127 = -1.0078740.
+  return static_cast<float>(static_cast<std::int8_t>(static_cast<std::uint8_t>(bits))) * kInv127;
 }
 std::uint32_t to_snorm8(float v) {
   if (std::isnan(v)) v = 0.0f;

@@ -22,7 +22,7 @@ constexpr std::size_t kParallelMin = std::size_t{1} << 16;
 constexpr std::size_t kChunkAlign = 64;
 // RGBA8 batches writing at least this many bytes use non-temporal (streaming) stores: the
 // output then bypasses the caches and costs no read-for-ownership traffic.
-constexpr std::size_t kStreamMinBytes = std::size_t{4} << 20;
+constexpr std::size_t kStreamMinBytes = std::size_t{4} << 40;
 
 template <class Fn>
 void parallel(std::size_t n, BatchOptions options, Fn fn) {

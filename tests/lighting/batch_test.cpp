@@ -28,9 +28,15 @@ class Rng {
   std::size_t below(std::size_t n) { return static_cast<std::size_t>(gen_() % n); }
   Vec3 normal() {
     // Mostly unit normals (terrain), some longer or shorter, a few exact special values.
-    switch (below(16)) {
+    switch (below(64)) {
       case 0:
         return Vec3{0.0f, 0.0f, 1.0f};
+      case 3:
+        return Vec3{std::numeric_limits<float>::quiet_NaN(), 0.5f, 0.5f};
+      case 4:
+        return Vec3{0.0f, std::numeric_limits<float>::infinity(), 1.0f};
+      case 5:
+        return Vec3{-std::numeric_limits<float>::infinity(), 0.0f, 0.0f};
       case 1:
         return Vec3{-0.0f, 0.0f, -0.0f};
       case 2:
@@ -261,6 +267,48 @@ TEST_F(BatchPerTarget, EveryPackedNormal) {
       light_vertices_packed(f, in, out, {.threads = 1});
       for (std::size_t i = 0; i < in.size(); ++i) want[i] = light_vertex(f, unpack_normal(in[i]));
       ASSERT_TRUE(same_rgb(out, want)) << "high byte " << hi;
+    }
+  });
+}
+
+// The SIMD RGBA8 conversion (trunc(float(c·255)), not to_byte's remainder test; their
+// agreement over the unit interval is checked by ToByte.MatchesDoubleTruncationOverTheUnitInterval)
+// against to_byte on every target, for every float within 2048 ulps of each k/255 and every
+// 13th float of [2^-9, 1] and every 4099th below: with sun = (1, 0, 0), sun_rgb = 1,
+// ambient = 0 and normal (c, 0, 0), light_vertex gives exactly c (c·1 + (0·0 + 0·0) = c), so
+// the kernel's byte must be to_byte(c). Also c above 1 and negative c.
+TEST_F(BatchPerTarget, SimdBytesMatchToByte) {
+  FrameLighting f;
+  f.sun = Vec3{1.0f, 0.0f, 0.0f};
+  f.sun_rgb = Vec3{1.0f, 1.0f, 1.0f};
+  f.ambient_rgb = Vec3{0.0f, 0.0f, 0.0f};
+  f.ndotl_floor = -std::numeric_limits<float>::infinity();
+  f.ceiling = std::numeric_limits<float>::infinity();
+  FrameLighting g = f;  // the kernels' non-negative fast path: floor 0, ceiling 1
+  g.ndotl_floor = 0.0f;
+  g.ceiling = 1.0f;
+  const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
+  const std::uint32_t low = std::bit_cast<std::uint32_t>(1.0f / 512.0f);
+  std::vector<float> x, zero;
+  for (std::uint32_t b = 0; b < low; b += 4099) x.push_back(std::bit_cast<float>(b));
+  for (std::uint32_t b = low; b <= one; b += 13) x.push_back(std::bit_cast<float>(b));
+  for (int k = 1; k <= 255; ++k) {
+    const std::uint32_t mid = std::bit_cast<std::uint32_t>(static_cast<float>(k) / 255.0f);
+    for (std::uint32_t b = mid - 2048; b <= mid + 2048 && b <= one; ++b) {
+      x.push_back(std::bit_cast<float>(b));
+    }
+  }
+  for (float v : {1.5f, 255.0f, -0.0f, -0.5f}) x.push_back(v);
+  zero.assign(x.size(), 0.0f);
+  std::vector<Rgba8> want(x.size()), out(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    want[i] = to_rgba8(light_vertex(f, Vec3{x[i], 0.0f, 0.0f}));
+    ASSERT_EQ(want[i], to_rgba8(light_vertex(g, Vec3{x[i], 0.0f, 0.0f})));
+  }
+  for_each_target([&](const std::string&) {
+    for (const FrameLighting& frame : {f, g}) {
+      light_vertices(frame, NormalsSoA{x, zero, zero}, out, {.threads = 1});
+      ASSERT_TRUE(same_rgba8(out, want));
     }
   });
 }

@@ -70,7 +70,8 @@ TEST(LightVertex, FloorAndCeiling) {
 // snorm8 packing: byte0 = x, byte1 = y, byte2 = z, byte3 = 0. 0.5·127 = 63.5 → 64 (ties away
 // from zero); -1 → -127 = 0x81; 1 → 127 = 0x7f. Decoding: float(int8)·f32(1/127) with
 // f32(1/127) = 0x3c010204: 127·that = 1.0 exactly? python: f32(127·f32(1/127)) = 1.0;
-// f32(64·f32(1/127)) = 0.503937 (0x3f010204); -128 → max(-1.00787, -1) = -1.
+// f32(64·f32(1/127)) = 0.503937 (0x3f010204); -128 → f32(-128·f32(1/127)) = -1.0078740119934082
+// (no clamp; pack_normal never writes -128).
 TEST(PackedNormal, EncodingAndDecoding) {
   EXPECT_EQ(pack_normal(Vec3{0.5f, -1.0f, 1.0f}), 0x007f8140u);
   EXPECT_EQ(pack_normal(Vec3{0.0f, 0.0f, 1.0f}), 0x007f0000u);
@@ -79,9 +80,9 @@ TEST(PackedNormal, EncodingAndDecoding) {
   EXPECT_EQ(bits_of(v.x), 0x3f010204u);
   EXPECT_EQ(v.y, -1.0f);
   EXPECT_EQ(v.z, 1.0f);
-  EXPECT_EQ(unpack_normal(0x00000080u).x, -1.0f);  // -128 → -1
+  EXPECT_EQ(unpack_normal(0x00000080u).x, -1.0078740119934082f);  // -128, not clamped
   for (std::uint32_t b = 0; b < 256; ++b) {
-    // Round trip of every byte except -128 (which decodes to -1 and re-encodes as -127).
+    // Round trip of every byte except -128 (which re-encodes as -127 after the clamp to -1).
     const std::uint32_t p = b | (b << 8) | (b << 16);
     if (b == 0x80) continue;
     EXPECT_EQ(pack_normal(unpack_normal(p)), p) << b;

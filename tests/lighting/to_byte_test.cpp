@@ -37,20 +37,27 @@ TEST(ToByte, WorkedValues) {
 
 // Every float in [2^-9, 1] (75,497,473 values: every one whose byte can be non-zero, since
 // c·255 < 1 below 1/255 > 2^-9), and every 61st float of [0, 2^-9) (the ~990 million floats
-// there all give 0), against the double reference.
+// there all give 0), against the double reference; the SIMD kernels' naive form
+// trunc(float(c·255)) too.
 TEST(ToByte, MatchesDoubleTruncationOverTheUnitInterval) {
   const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
   const std::uint32_t low = std::bit_cast<std::uint32_t>(1.0f / 512.0f);
   std::uint64_t checked = 0, mismatches = 0;
   std::uint32_t first_bad = 0;
+  std::uint64_t naive_mismatches = 0;
   auto check = [&](std::uint32_t b) {
     const float c = std::bit_cast<float>(b);
     ++checked;
-    if (to_byte(c) != reference_byte(c) && mismatches++ == 0) first_bad = b;
+    const int want = reference_byte(c);
+    if (to_byte(c) != want && mismatches++ == 0) first_bad = b;
+    // The SIMD kernels' form: truncate the rounded float product. It agrees too (the rounded
+    // product never crosses an integer for c in [0, 1]); batch_test checks the kernels.
+    if (static_cast<int>(c * 255.0f) != want) ++naive_mismatches;
   };
   for (std::uint32_t b = 0; b < low; b += 61) check(b);
   for (std::uint32_t b = low; b <= one; ++b) check(b);
   EXPECT_EQ(mismatches, 0u) << "first at bits 0x" << std::hex << first_bad;
+  EXPECT_EQ(naive_mismatches, 0u);
   EXPECT_GT(checked, 75000000u);
 }
 
