@@ -24,6 +24,10 @@ constexpr std::size_t kChunkAlign = 64;
 // output then bypasses the caches and costs no read-for-ownership traffic.
 constexpr std::size_t kStreamMinBytes = std::size_t{4} << 40;
 
+// Work is cut into tasks of this many vertices (256 KiB of packed normals: a task's input and
+// output fit the L2 cache), handed out dynamically to the pool's threads.
+constexpr std::size_t kTaskVertices = std::size_t{1} << 16;
+
 template <class Fn>
 void parallel(std::size_t n, BatchOptions options, Fn fn) {
   unsigned threads = 1;
@@ -35,11 +39,13 @@ void parallel(std::size_t n, BatchOptions options, Fn fn) {
     fn(std::size_t{0}, n);
     return;
   }
-  std::size_t per = (n + threads - 1) / threads;
+  // At least 4 tasks per thread so a descheduled thread delays little; chunk starts aligned.
+  std::size_t per = std::min(kTaskVertices, (n + 4 * threads - 1) / (4 * threads));
   per = (per + kChunkAlign - 1) / kChunkAlign * kChunkAlign;
-  WorkerPool::instance().run(threads, [&](unsigned t) {
+  const auto tasks = static_cast<unsigned>((n + per - 1) / per);
+  WorkerPool::instance().run(tasks, threads, [&](unsigned t) {
     const std::size_t begin = per * t;
-    if (begin < n) fn(begin, std::min(per, n - begin));
+    fn(begin, std::min(per, n - begin));
   });
 }
 

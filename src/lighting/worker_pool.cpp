@@ -1,6 +1,5 @@
-// WorkerPool: see worker_pool.hpp. Worker w (1-based) runs tasks w, w + size(), ... of a batch;
-// the caller runs tasks 0, size(), ... . Static striding keeps the split deterministic (the
-// results never depend on it anyway: every task writes its own range).
+// WorkerPool: see worker_pool.hpp. Tasks are handed out from an atomic counter; which thread
+// runs which task never changes a result (every task writes its own range).
 #include "lighting/worker_pool.hpp"
 
 #include <algorithm>
@@ -31,47 +30,83 @@ WorkerPool& WorkerPool::instance() {
   return pool;
 }
 
-void WorkerPool::run(unsigned tasks, const std::function<void(unsigned)>& task) {
+bool WorkerPool::claim(std::uint32_t generation, unsigned tasks, unsigned& index) {
+  std::uint64_t cur = next_.load(std::memory_order_relaxed);
+  for (;;) {
+    if (static_cast<std::uint32_t>(cur >> 32) != generation) return false;
+    const auto i = static_cast<std::uint32_t>(cur);
+    if (i >= tasks) return false;
+    if (next_.compare_exchange_weak(cur, cur + 1, std::memory_order_acq_rel,
+                                    std::memory_order_relaxed)) {
+      index = i;
+      return true;
+    }
+  }
+}
+
+void WorkerPool::finish_one(unsigned tasks) {
+  // The last task of the batch wakes the caller. Taking the mutex orders the notify after the
+  // caller's check, so the wake-up cannot be lost.
+  if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == tasks) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_cv_.notify_one();
+  }
+}
+
+void WorkerPool::run(unsigned tasks, unsigned max_threads,
+                     const std::function<void(unsigned)>& task) {
   if (tasks == 0) return;
   std::unique_lock<std::mutex> batch(run_mutex_, std::defer_lock);
-  if (tasks == 1 || workers_.empty() || t_inside_pool_task || !batch.try_lock()) {
+  if (tasks == 1 || max_threads <= 1 || workers_.empty() || t_inside_pool_task ||
+      !batch.try_lock()) {
     for (unsigned i = 0; i < tasks; ++i) task(i);
     return;
   }
+  std::uint32_t generation;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = &task;
     tasks_ = tasks;
-    pending_ = static_cast<unsigned>(workers_.size());
-    ++generation_;
+    max_threads_ = max_threads;
+    generation = ++generation_;
+    done_.store(0, std::memory_order_relaxed);
+    next_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);
   }
   start_cv_.notify_all();
   t_inside_pool_task = true;
-  for (unsigned i = 0; i < tasks; i += size()) task(i);
+  for (unsigned i; claim(generation, tasks, i);) {
+    task(i);
+    finish_one(tasks);
+  }
   t_inside_pool_task = false;
   std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [this] { return pending_ == 0; });
+  done_cv_.wait(lock, [&] { return done_.load(std::memory_order_acquire) == tasks; });
+  // End the batch: a worker waking from now on finds no task of it to claim.
+  next_.store(static_cast<std::uint64_t>(generation + 1) << 32, std::memory_order_release);
   task_ = nullptr;
 }
 
 void WorkerPool::worker_loop(unsigned index) {
   t_inside_pool_task = true;
-  unsigned long seen = 0;
+  std::uint32_t seen = 0;
   for (;;) {
     const std::function<void(unsigned)>* task;
     unsigned tasks;
+    std::uint32_t generation;
+    bool take_part;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
-      seen = generation_;
+      seen = generation = generation_;
       task = task_;
       tasks = tasks_;
+      take_part = index < max_threads_ && task != nullptr;
     }
-    for (unsigned i = index; i < tasks; i += size()) (*task)(i);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_cv_.notify_one();
+    if (!take_part) continue;
+    for (unsigned i; claim(generation, tasks, i);) {
+      (*task)(i);
+      finish_one(tasks);
     }
   }
 }
