@@ -88,3 +88,7 @@ endif()
 if(ACLIGHT_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Install rules, the shared library and the CMake/pkg-config package (cmake/Package.cmake); after
+# every area so that all targets and sources exist.
+include(cmake/Package.cmake)
