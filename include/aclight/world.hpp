@@ -1,0 +1,70 @@
+// Whole-world relight (`aclight relight-world`, issue 6, docs/relight-world.md): every landblock
+// of a cell dat (or of the synthetic world) read, decoded, built into retail geometry with vertex
+// normals (terrain.hpp, poly size 1), and lit with one FrameLighting, with the time of each stage.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "aclight/landblock.hpp"
+#include "aclight/lighting.hpp"
+#include "aclight/region.hpp"
+#include "aclight/result.hpp"
+#include "aclight/sky.hpp"
+
+namespace aclight {
+
+struct WorldSource {
+  std::string cell_dat;    // a client_cell_1.dat path; ignored when synthetic
+  bool synthetic = false;  // synthetic_landblock(x, y, seed) for every block of the grid
+  std::uint32_t seed = 1;
+  int blocks_x = 255;  // synthetic grid size
+  int blocks_y = 255;
+};
+
+// Progress of a stage: called on the calling thread only, a few times a second and once at the
+// end of each stage (done == total).
+using WorldProgress =
+    std::function<void(std::string_view stage, std::size_t done, std::size_t total)>;
+
+struct RelightWorldOptions {
+  unsigned threads = 0;  // 0: every hardware thread
+  LightingModel model = LightingModel::preset(LightingModelKind::kRetailTerrain);
+  WorldProgress progress;  // may be empty
+};
+
+struct WorldStage {
+  std::string name;  // "read" (or "generate"), "decode", "geometry", "relight"
+  double seconds = 0.0;
+  std::uint64_t bytes = 0;  // bytes the stage must read and write at least (its bandwidth bound)
+};
+
+inline constexpr int kWorldVerticesPerBlock = kLandblockVertices;  // 81, poly size 1
+
+struct WorldLighting {
+  std::vector<std::uint32_t> block_ids;  // ascending, 0xXXYYFFFF
+  std::vector<Rgba8> colors;             // 81 per block, vertex v = 9·x + y, in block_ids order
+  std::vector<WorldStage> stages;
+  float t = 0.0f;
+  int day_group = 0;
+  LightingModelKind model = LightingModelKind::kRetailTerrain;
+};
+
+// The relight of every block under `snapshot`'s lighting. Heights use the region's
+// land_height_table. A record that does not decode is an error naming its id.
+Result<WorldLighting> relight_world(const WorldSource& source, const Region& region,
+                                    const AtmosphereSnapshot& snapshot,
+                                    const RelightWorldOptions& options = {});
+
+// Writes the colours in the layout of docs/relight-world.md through a temporary file renamed
+// into place. Returns the number of bytes written.
+Result<std::uint64_t> write_world_lighting(const std::string& path, const WorldLighting& world);
+
+// Memory bandwidth by a copy probe: the best of `repeats` copies of a `bytes` buffer split over
+// `threads` threads (0: every hardware thread), counted as bytes read + bytes written per second.
+double measure_copy_bandwidth(std::size_t bytes, unsigned threads, int repeats = 5);
+
+}  // namespace aclight

@@ -1,0 +1,17 @@
+# Installs this build into a temporary prefix and builds tests/package/consumer against the
+# installed tree twice, with find_package(aclight) and with pkg-config, then runs the programs
+# (docs/building.md "Installing"). Needs every target built first (ctest runs after the build).
+find_program(ACLIGHT_PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DACLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_work
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DC_COMPILER=${CMAKE_C_COMPILER}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DPKG_CONFIG=${ACLIGHT_PKG_CONFIG}
+    -DSANITIZE=${ACLIGHT_SANITIZE}
+    -DEXPECT_GL=$<TARGET_EXISTS:aclight_gl>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

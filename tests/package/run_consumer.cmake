@@ -1,0 +1,72 @@
+# cmake -P script behind the package_consumer test (tests/package/CMakeLists.txt).
+cmake_minimum_required(VERSION 3.25)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    string(REPLACE ";" " " cmd "${ARGN}")
+    message(FATAL_ERROR "failed (${rc}): ${cmd}\n${out}\n${err}")
+  endif()
+  set(RUN_OUTPUT "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+
+# 1. Install into a fresh prefix.
+run(${CMAKE_COMMAND} --install ${ACLIGHT_BUILD_DIR} --prefix ${prefix})
+foreach(f include/aclight/aclight.h include/aclight/lighting.hpp lib/libaclight.a
+          lib/libaclight.so lib/cmake/aclight/aclightConfig.cmake lib/pkgconfig/aclight.pc
+          bin/aclight)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "the install tree lacks ${f}")
+  endif()
+endforeach()
+if(EXPECT_GL AND NOT EXISTS ${prefix}/lib/libaclight_gl.a)
+  message(FATAL_ERROR "the install tree lacks lib/libaclight_gl.a")
+endif()
+run(${prefix}/bin/aclight version)
+
+set(san_flags "")
+if(SANITIZE)
+  set(san_flags "-fsanitize=${SANITIZE}")
+endif()
+
+# 2. CMake consumer: find_package(aclight) from the prefix only.
+run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/cmake-build -G ${GENERATOR}
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+    "-DCMAKE_C_FLAGS=${san_flags}" "-DCMAKE_CXX_FLAGS=${san_flags}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${san_flags}" -DEXPECT_GL=${EXPECT_GL})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/cmake-build)
+foreach(p consumer_cpp consumer_c_static consumer_c_shared)
+  run(${WORK_DIR}/cmake-build/${p})
+  message(STATUS "${p}: ${RUN_OUTPUT}")
+endforeach()
+if(EXPECT_GL)
+  run(${WORK_DIR}/cmake-build/consumer_gl)
+endif()
+
+# 3. pkg-config consumer: the C program, against libaclight.so and (--static) libaclight.a.
+set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
+set(ENV{PKG_CONFIG_LIBDIR} ${prefix}/lib/pkgconfig:/usr/lib/x86_64-linux-gnu/pkgconfig:/usr/lib/pkgconfig:/usr/share/pkgconfig)
+run(${PKG_CONFIG} --cflags aclight)
+string(STRIP "${RUN_OUTPUT}" cflags)
+separate_arguments(cflags UNIX_COMMAND "${cflags}")
+run(${PKG_CONFIG} --libs aclight)
+string(STRIP "${RUN_OUTPUT}" libs)
+separate_arguments(libs UNIX_COMMAND "${libs}")
+run(${PKG_CONFIG} --static --libs aclight)
+string(STRIP "${RUN_OUTPUT}" static_libs)
+separate_arguments(static_libs UNIX_COMMAND "${static_libs}")
+file(MAKE_DIRECTORY ${WORK_DIR}/pc)
+run(${C_COMPILER} -std=c11 ${san_flags} ${cflags} -c ${CONSUMER_DIR}/consumer.c -o ${WORK_DIR}/pc/consumer.o)
+run(${C_COMPILER} ${san_flags} ${WORK_DIR}/pc/consumer.o ${libs} -Wl,-rpath,${prefix}/lib
+    -o ${WORK_DIR}/pc/consumer_shared)
+run(${WORK_DIR}/pc/consumer_shared)
+message(STATUS "pkg-config shared: ${RUN_OUTPUT}")
+# Static: ask the linker for the archive explicitly, since -laclight would pick the .so.
+list(TRANSFORM static_libs REPLACE "^-laclight$" "-l:libaclight.a")
+run(${C_COMPILER} ${san_flags} ${WORK_DIR}/pc/consumer.o ${static_libs} -o ${WORK_DIR}/pc/consumer_static)
+run(${WORK_DIR}/pc/consumer_static)
+message(STATUS "pkg-config static: ${RUN_OUTPUT}")

@@ -1,0 +1,1 @@
+aclight_add_test(test_world relight_world_test.cpp)
