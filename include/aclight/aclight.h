@@ -130,8 +130,8 @@ ACLIGHT_API aclight_status aclight_clock_set_environs(aclight_clock* clock, int 
 /* ---- GPU uniform block (std140 SceneLightingUbo, docs/gpu.md) ---- */
 
 typedef enum {
-  ACLIGHT_UBO_LAYOUT_B = 0, /* default: cell_ambient.xyz pre-multiplied, .w = light count */
-  ACLIGHT_UBO_LAYOUT_A = 1  /* ambient brightness in cell_ambient.w, light count separate */
+  ACLIGHT_UBO_LAYOUT_A = 0, /* ambient brightness in cell_ambient.w, light count separate */
+  ACLIGHT_UBO_LAYOUT_B = 1  /* the default: cell_ambient.xyz pre-multiplied, .w = light count */
 } aclight_ubo_layout;
 
 /* Size in bytes of the uniform block (the std140 size of SceneLightingUbo). */

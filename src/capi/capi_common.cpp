@@ -71,6 +71,18 @@ LightingState to_state(const aclight_lighting& l) {
   return s;
 }
 
+AtmosphereSnapshot to_snapshot(const aclight_lighting& l) {
+  AtmosphereSnapshot s;
+  s.t = l.t;
+  s.day_group = l.day_group;
+  set_snapshot_lighting(s, l.ambient_level, to_state(l));
+  s.fog.enabled = l.fog_enabled != 0;
+  s.fog.min = l.fog_min;
+  s.fog.max = l.fog_max;
+  s.fog.color = Color8{l.fog_color[0], l.fog_color[1], l.fog_color[2], 255};
+  return s;
+}
+
 bool to_model(aclight_model model, LightingModel& out) {
   LightingModelKind kind{};
   // A value from another language may be any integer: map explicitly, reject the rest.

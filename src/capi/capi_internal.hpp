@@ -52,6 +52,8 @@ aclight_status guarded(const char* function, Body&& body) noexcept {
 // The C lighting record of a snapshot, and back (only the fields a relight uses).
 aclight_lighting to_c(const AtmosphereSnapshot& snapshot);
 LightingState to_state(const aclight_lighting& lighting);
+// A snapshot carrying what a relight and the uniform block use (lighting, object ambient, fog).
+AtmosphereSnapshot to_snapshot(const aclight_lighting& lighting);
 // The preset for a C model value; false for a value outside the enum.
 bool to_model(aclight_model model, LightingModel& out);
 

@@ -216,7 +216,8 @@ static void test_clock(void) {
 
 static void test_ubo(void) {
   const size_t size = aclight_ubo_size();
-  CHECK(size > 0 && size % 16 == 0); /* std140 blocks are multiples of a vec4 */
+  CHECK(size >= 16 && size % 16 == 0); /* std140 blocks are multiples of a vec4 */
+  if (size < 16) return;
   unsigned char* bytes = (unsigned char*)malloc(size);
   CHECK(bytes != NULL);
   if (!bytes) return;
