@@ -1,0 +1,92 @@
+// The scene lighting block and the one lighting formula every shader uses (issue 5). The block
+// is SceneLightingUbo (include/aclight/ubo.hpp), std140. The formula is light_vertex
+// (include/aclight/lighting.hpp, docs/lighting.md "Operation order") in the same float
+// operation order, written out instead of dot()/max()/min() so no driver can reassociate it:
+//   dot = n.x*s.x + (n.y*s.y + n.z*s.z);  d = dot > floor ? dot : floor;
+//   c = sun_rgb*d + ambient;               c = c < ceiling ? c : ceiling   (per channel)
+// llvmpipe neither fuses multiply-add nor reassociates, so the result is bit-identical to the
+// CPU reference (tests/gpu/gl_parity_test.cpp). Every LightingModel preset reduces to these
+// constants (make_frame_lighting); the per-model differences are the stage defines:
+//   ACLIGHT_TRUNCATE_BYTES  retail terrain: truncate to bytes before interpolation (spec §4.10)
+//   ACLIGHT_PER_PIXEL       legacy-mesh: the formula runs in the fragment shader
+//   ACLIGHT_UBO_LAYOUT_A    the block is Layout A (ambient × cell_ambient.w in the shader)
+
+struct AclLight {
+  vec4 dir_and_range;        // directional: toward the light, range 0; point: position, range
+  vec4 color_and_intensity;  // rgb per unit N·L; w multiplies rgb for lights[1..]
+};
+
+layout(std140) uniform SceneLighting {
+  vec4 cell_ambient;
+  AclLight lights[8];
+  float ndotl_floor;
+  float ceiling;
+  int light_count;
+  int ubo_layout;
+  vec4 fog_color;
+  vec4 fog_params;  // min, max, enabled, 0
+};
+
+vec3 acl_ambient() {
+#ifdef ACLIGHT_UBO_LAYOUT_A
+  return cell_ambient.xyz * cell_ambient.w;
+#else
+  return cell_ambient.xyz;
+#endif
+}
+
+int acl_light_count() {
+#ifdef ACLIGHT_UBO_LAYOUT_A
+  return light_count;
+#else
+  return int(cell_ambient.w);
+#endif
+}
+
+// The lit colour of a surface with normal n at world position p (float, before bytes).
+vec3 acl_light(vec3 n, vec3 p) {
+  vec3 s = lights[0].dir_and_range.xyz;
+  float yz = n.y * s.y + n.z * s.z;
+  float dt = n.x * s.x + yz;
+  float d = dt > ndotl_floor ? dt : ndotl_floor;
+  vec3 c = lights[0].color_and_intensity.rgb * d + acl_ambient();
+  // Further lights (indoor objects, spec §5.5–5.6): D3D point lights with attenuation 1/d
+  // inside their range, or extra directional lights. Not part of the retail outdoor path.
+  int count = acl_light_count();
+  for (int i = 1; i < count && i < 8; ++i) {
+    vec4 dr = lights[i].dir_and_range;
+    vec3 col = lights[i].color_and_intensity.rgb * lights[i].color_and_intensity.w;
+    if (dr.w > 0.0) {
+      vec3 l = dr.xyz - p;
+      float dist = length(l);
+      if (dist < dr.w && dist > 0.0) {
+        c += col * (max(0.0, dot(n, l / dist)) / dist);
+      }
+    } else {
+      c += col * max(0.0, dot(n, normalize(dr.xyz)));
+    }
+  }
+  c.r = c.r < ceiling ? c.r : ceiling;
+  c.g = c.g < ceiling ? c.g : ceiling;
+  c.b = c.b < ceiling ? c.b : ceiling;
+  return c;
+}
+
+// to_byte (include/aclight/lighting.hpp): clamp to [0, 1], then trunc(c·255) computed exactly in
+// float: k = floor(c·255); byte = (c·256 − k >= c) ? k : k − 1. c·256 is exact.
+float acl_to_byte(float c) {
+  c = c < 1.0 ? c : 1.0;
+  c = c > 0.0 ? c : 0.0;
+  float k = floor(c * 255.0);
+  float rem = c * 256.0 - k;
+  return rem >= c ? k : k - 1.0;
+}
+
+vec3 acl_to_bytes(vec3 c) { return vec3(acl_to_byte(c.r), acl_to_byte(c.g), acl_to_byte(c.b)); }
+
+// D3D linear fog on view depth (spec §7): 1 at min, 0 at max.
+vec3 acl_apply_fog(vec3 color, float depth, bool fog_on) {
+  if (!fog_on || fog_params.z < 0.5 || fog_params.y <= fog_params.x) return color;
+  float f = clamp((fog_params.y - depth) / (fog_params.y - fog_params.x), 0.0, 1.0);
+  return mix(fog_color.rgb, color, f);
+}

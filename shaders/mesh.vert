@@ -1,0 +1,24 @@
+#version 330 core
+// Objects: D3D fixed-function lighting per vertex (spec §5.7 item 9) with the retail-object
+// constants, or the legacy formulas. The normal is used as given when u_transform_normals is
+// false (the parity tests); otherwise it is transformed and renormalised (NORMALIZENORMALS = 1).
+#include "lighting.glsl"
+#include "vertex_common.glsl"
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_albedo;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform bool u_transform_normals;
+uniform mat4 u_view;
+uniform mat4 u_proj;
+
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  vec3 n = u_transform_normals ? normalize(u_normal_matrix * a_normal) : a_normal;
+  vec4 view = u_view * world;
+  acl_vertex(world.xyz, n, a_albedo.rgb, -view.z);
+  gl_Position = u_proj * view;
+}

@@ -1,0 +1,5 @@
+#version 330 core
+#include "lighting.glsl"
+#include "surface.glsl"
+
+void main() { acl_surface(); }

@@ -1,0 +1,18 @@
+#version 330 core
+// Terrain: one vertex per landblock vertex, the block's own vertex normal (block edges see only
+// their own side, spec §4.9), drawn 0.01 below its geometry (zFightTerrainAdjust, spec §4.10).
+#include "lighting.glsl"
+#include "vertex_common.glsl"
+
+layout(location = 0) in vec3 a_position;  // world units, relative to the scene origin
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_albedo;    // normalised bytes
+
+uniform mat4 u_view;
+uniform mat4 u_proj;
+
+void main() {
+  vec4 view = u_view * vec4(a_position.xy, a_position.z - 0.01, 1.0);
+  acl_vertex(a_position, a_normal, a_albedo.rgb, -view.z);
+  gl_Position = u_proj * view;
+}

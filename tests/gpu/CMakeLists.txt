@@ -1,0 +1,33 @@
+aclight_add_test(test_ubo ubo_test.cpp)
+
+if(TARGET aclight_gl)
+  # GL tests: real OpenGL on llvmpipe through EGL (they skip only when no EGL device exists).
+  add_executable(test_gl gl_program_test.cpp gl_parity_test.cpp)
+  target_link_libraries(test_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
+  target_include_directories(test_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_gl PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Under ASan, Mesa's process-lifetime allocations are suppressed, not the tests.
+  gtest_discover_tests(test_gl DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+
+  # Every shader stage, every variant, through glslangValidator (after the #include splice).
+  find_program(GLSLANG_VALIDATOR glslangValidator)
+  if(GLSLANG_VALIDATOR)
+    foreach(file IN LISTS ACLIGHT_SHADERS)
+      if(file MATCHES "\\.(vert|frag)$")
+        foreach(variant "" "ACLIGHT_TRUNCATE_BYTES" "ACLIGHT_PER_PIXEL" "ACLIGHT_UBO_LAYOUT_A")
+          set(name "glslang.${file}")
+          if(variant)
+            set(name "${name}.${variant}")
+          endif()
+          add_test(NAME ${name}
+            COMMAND ${CMAKE_COMMAND} -DVALIDATOR=${GLSLANG_VALIDATOR}
+                    -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DSHADER=${file}
+                    -DDEFINE=${variant} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/glslang
+                    -P ${PROJECT_SOURCE_DIR}/cmake/GlslCheck.cmake)
+        endforeach()
+      endif()
+    endforeach()
+  endif()
+endif()

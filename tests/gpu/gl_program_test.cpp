@@ -1,0 +1,47 @@
+// Every program, every variant, compiles and links on the real driver (llvmpipe in CI).
+#include "gpu/gl_test_support.hpp"
+
+namespace aclight {
+namespace {
+
+TEST(GlProgramTests, ContextIsHeadlessCore33) {
+  ACLIGHT_REQUIRE_GL(ctx);
+  EXPECT_FALSE(ctx->renderer().empty());
+  std::printf("GL_RENDERER: %s\nGL_VERSION: %s\n", ctx->renderer().c_str(), ctx->version().c_str());
+}
+
+TEST(GlProgramTests, EveryProgramCompilesAndLinks) {
+  ACLIGHT_REQUIRE_GL(ctx);
+  for (ProgramKind kind : all_program_kinds()) {
+    for (bool truncate : {false, true}) {
+      for (bool per_pixel : {false, true}) {
+        for (UboLayout layout : {UboLayout::kA, UboLayout::kB}) {
+          const ShaderVariant v{truncate, per_pixel, layout};
+          Status st = check_program(*ctx, kind, v);
+          EXPECT_TRUE(st.ok()) << program_name(kind) << " truncate=" << truncate
+                               << " per_pixel=" << per_pixel << ": "
+                               << (st ? "" : st.error().message);
+        }
+      }
+    }
+  }
+}
+
+TEST(GlProgramTests, SpliceInsertsIncludesAndDefines) {
+  auto src = shader_source(ProgramKind::kTerrain, false, ShaderVariant{true, false, UboLayout::kA});
+  ASSERT_TRUE(src.ok()) << src.error().message;
+  EXPECT_EQ(
+      src->rfind(
+          "#version 330 core\n#define ACLIGHT_TRUNCATE_BYTES 1\n#define ACLIGHT_UBO_LAYOUT_A 1\n",
+          0),
+      0u);
+  EXPECT_EQ(src->find("#include"), std::string::npos);
+  EXPECT_NE(src->find("uniform SceneLighting"), std::string::npos);
+  EXPECT_NE(src->find("vec3 acl_light(vec3 n, vec3 p)"), std::string::npos);
+  // The formula is in exactly one file: lighting.glsl is spliced once per stage.
+  const auto first = src->find("vec3 acl_light(vec3 n, vec3 p)");
+  EXPECT_EQ(src->find("vec3 acl_light(vec3 n, vec3 p)", first + 1), std::string::npos);
+}
+
+}  // namespace
+}  // namespace aclight
