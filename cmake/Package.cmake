@@ -34,7 +34,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/shaders)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aclight/shaders)
 endif()
 
+# aclight_gl's link-only dependencies (src/gpu/CMakeLists.txt), recreated in the consumer.
 set(ACLIGHT_CONFIG_GL_DEPENDENCIES "")
+if(ACLIGHT_HAVE_GL_TARGET)
+  set(ACLIGHT_CONFIG_GL_DEPENDENCIES [=[
+find_dependency(OpenGL COMPONENTS EGL OpenGL)
+find_dependency(PkgConfig)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)]=])
+endif()
 set(ACLIGHT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aclight)
 install(EXPORT aclightTargets NAMESPACE aclight:: DESTINATION ${ACLIGHT_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/aclightConfig.cmake.in
@@ -50,3 +57,7 @@ install(FILES ${PROJECT_BINARY_DIR}/aclightConfig.cmake ${PROJECT_BINARY_DIR}/ac
 string(REGEX REPLACE "[^/]+" ".." ACLIGHT_PC_UP "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/aclight.pc.in ${PROJECT_BINARY_DIR}/aclight.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/aclight.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(ACLIGHT_HAVE_GL_TARGET)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/aclight-gl.pc.in ${PROJECT_BINARY_DIR}/aclight-gl.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/aclight-gl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

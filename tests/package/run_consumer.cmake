@@ -70,3 +70,14 @@ list(TRANSFORM static_libs REPLACE "^-laclight$" "-l:libaclight.a")
 run(${C_COMPILER} ${san_flags} ${WORK_DIR}/pc/consumer.o ${static_libs} -o ${WORK_DIR}/pc/consumer_static)
 run(${WORK_DIR}/pc/consumer_static)
 message(STATUS "pkg-config static: ${RUN_OUTPUT}")
+
+# 4. pkg-config consumer of the renderer (aclight-gl.pc), C++.
+if(EXPECT_GL)
+  run(${PKG_CONFIG} --cflags --libs aclight-gl)
+  string(STRIP "${RUN_OUTPUT}" gl_flags)
+  separate_arguments(gl_flags UNIX_COMMAND "${gl_flags}")
+  run(${CXX_COMPILER} -std=c++20 ${san_flags} ${CONSUMER_DIR}/consumer_gl.cpp ${gl_flags}
+      -Wl,-rpath,${prefix}/lib -o ${WORK_DIR}/pc/consumer_gl)
+  run(${WORK_DIR}/pc/consumer_gl)
+  message(STATUS "pkg-config gl: ${RUN_OUTPUT}")
+endif()
