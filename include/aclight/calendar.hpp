@@ -4,7 +4,9 @@
 //
 // Two entry points:
 //  - Calendar::at(seconds): what the client computes on its first GameTime::UseTime at that time
-//    (CalcDayBegin runs, then CalcTimeOfDay). Stateless; this is what `aclight time` prints.
+//    (CalcDayBegin runs, then CalcTimeOfDay). Stateless; this is what `aclight time` prints. One
+//    difference: the hour is always computed, where retail's initial time_of_next_event = 0
+//    skips CalcTimeOfDay (hour 0) when the first time is negative.
 //  - CalendarClock::use_time(seconds): the stateful per-frame GameTime::UseTime of spec §1.4, which
 //    caches time_of_day_begin and only recomputes the day at the rollover (unrounded f >= 1.0) or
 //    when the cached begin is negative. SkyClock drives one of these.

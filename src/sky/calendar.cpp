@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "sky/retail_math.hpp"
 
@@ -124,15 +125,24 @@ bool calendar_usable(const GameTime& game_time) {
   return usable(game_time);
 }
 
+// The constructor state of spec §1.3, except that the first event is always due: retail's
+// time_of_next_event = 0 would skip CalcTimeOfDay for a negative first time (CalendarClock keeps
+// that quirk; a stateless query wants the hour of its own time).
+CalendarTime fresh_state() {
+  CalendarTime st{};
+  st.next_event = -std::numeric_limits<double>::infinity();
+  return st;
+}
+
 CalendarTime calendar_at(const GameTime& game_time, double time) {
   assert(usable(game_time));
-  CalendarTime st{};  // the constructor state of spec §1.3
+  CalendarTime st = fresh_state();
   use_time_step(game_time, year_length_of(game_time), st, time);
   return st;
 }
 
 CalendarTime Calendar::at(double time) const {
-  CalendarTime st{};  // the constructor state of spec §1.3
+  CalendarTime st = fresh_state();
   use_time_step(gt_, year_length_, st, time);
   return st;
 }
