@@ -112,6 +112,15 @@ Color8 lerp_color(Color8 before, Color8 after, float ratio, const SkyOptions& op
 // No keyframes: ambient 0.3f, colours 0xFFFFFFFF, sun (0.5f, 0, 0.8f).
 LightingState interpolate_lighting(const DayGroup& group, float t, const SkyOptions& options = {});
 
+// The lerped sun angles in degrees (spec §2.5 items 4–5, before the radian conversion): what
+// GetLighting feeds to sin/cos. Defaults (no keyframes) are those of the fallback vector
+// (0.5, 0, 0.8): heading 90, pitch atan2(0.8, 0.5).
+struct SunAngles {
+  double heading = 0.0;  // compass degrees, not wrapped
+  double pitch = 0.0;    // degrees above the horizon
+};
+SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options = {});
+
 // Fog (spec §2.6): nullopt unless both bracketing keyframes have world_fog != 0.
 std::optional<FogState> interpolate_fog(const DayGroup& group, float t,
                                         const SkyOptions& options = {});

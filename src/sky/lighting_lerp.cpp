@@ -73,6 +73,23 @@ LightingState interpolate_lighting(const DayGroup& group, float t, const SkyOpti
   return out;
 }
 
+SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options) {
+  const std::optional<Bracket> br = bracket(group, t, options);
+  if (!br) return SunAngles{90.0, std::atan2(0.8, 0.5) / detail::kDegToRad};
+  const SkyTimeOfDay& b = group.sky_times[br->before];
+  const SkyTimeOfDay& a = group.sky_times[br->after];
+  const double r = br->ratio;
+  double dh = static_cast<double>(a.dir_heading) - static_cast<double>(b.dir_heading);
+  if (options.shortest_arc_heading) {
+    dh = std::fmod(dh, 360.0);
+    if (dh > 180.0) dh -= 360.0;
+    if (dh < -180.0) dh += 360.0;
+  }
+  return SunAngles{static_cast<double>(b.dir_heading) + dh * r,
+                   (static_cast<double>(a.dir_pitch) - static_cast<double>(b.dir_pitch)) * r +
+                       static_cast<double>(b.dir_pitch)};
+}
+
 float object_ambient_intensity(float ambient_level, Vec3 sun) {
   // Spec §3.4 item 4 / §3.7: the sum in the order z, y, x, in double; 0.2 taken as a double
   // literal ([uncertain] float or double; at most 1 ulp of the float result).
