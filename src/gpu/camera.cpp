@@ -90,8 +90,10 @@ Camera Camera::perspective_view(const TerrainScene& scene, float aspect) {
   const Bounds3& b = scene.bounds;
   const float w = b.max.x - b.min.x, h = b.max.y - b.min.y;
   const float size = std::max(w, h);
-  const Vec3 target{b.min.x + 0.55f * w, b.min.y + 0.5f * h, b.min.z + 0.3f * (b.max.z - b.min.z)};
-  const Vec3 eye{b.min.x + 0.2f * w, b.min.y - 0.25f * h, b.max.z + 0.28f * size};
+  // Eye just inside the south-west corner, above the highest point, looking north-east across
+  // the terrain and slightly down, so the far side meets the sky (fogged, as retail fogs).
+  const Vec3 target{b.min.x + 0.7f * w, b.min.y + 0.7f * h, b.min.z + 0.25f * (b.max.z - b.min.z)};
+  const Vec3 eye{b.min.x + 0.06f * w, b.min.y + 0.06f * h, b.max.z + 25.0f + 0.01f * size};
   Camera c;
   c.view = look_at(eye, target, Vec3{0.0f, 0.0f, 1.0f});
   c.eye = eye;
