@@ -38,7 +38,8 @@ Status read_chain(const DatFile::Impl& f, std::uint32_t first, std::uint32_t siz
   }
   std::uint32_t off = first;
   std::uint32_t remaining = size;
-  std::vector<std::uint32_t> seen_small;
+  std::uint32_t seen_small[32];
+  std::size_t n_small = 0;
   std::unordered_set<std::uint32_t> seen_big;
   while (true) {
     std::uint32_t take = std::min(remaining, f.payload);
@@ -48,13 +49,13 @@ Status read_chain(const DatFile::Impl& f, std::uint32_t first, std::uint32_t siz
                        std::to_string(f.limit) + ")");
     }
     // Cycle detection: a short linear list for the usual 1-3 block chains, a hash set beyond.
-    if (seen_small.size() < 32) {
-      if (std::find(seen_small.begin(), seen_small.end(), off) != seen_small.end()) {
+    if (n_small < 32) {
+      if (std::find(seen_small, seen_small + n_small, off) != seen_small + n_small) {
         return error(f, ErrorCode::kChainCycle, id, off,
                      std::string(what) + ": block chain revisits the block");
       }
-      seen_small.push_back(off);
-      if (seen_small.size() == 32) seen_big.insert(seen_small.begin(), seen_small.end());
+      seen_small[n_small++] = off;
+      if (n_small == 32) seen_big.insert(seen_small, seen_small + n_small);
     } else if (!seen_big.insert(off).second) {
       return error(f, ErrorCode::kChainCycle, id, off,
                    std::string(what) + ": block chain revisits the block");

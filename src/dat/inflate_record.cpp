@@ -6,6 +6,21 @@
 
 namespace aclight::dat {
 
+namespace {
+// One zlib inflate state per thread, reset per record: inflateInit allocates ~40 KB, which would
+// otherwise dominate decoding a cell dat's small records. thread_local keeps readers independent.
+struct Inflater {
+  z_stream zs{};
+  bool ok = false;
+  Inflater() { ok = inflateInit(&zs) == Z_OK; }
+  ~Inflater() {
+    if (ok) inflateEnd(&zs);
+  }
+  Inflater(const Inflater&) = delete;
+  Inflater& operator=(const Inflater&) = delete;
+};
+}  // namespace
+
 Status inflate_record(const DatFile::Impl& f, const DatEntry& entry,
                       const std::vector<std::uint8_t>& stored, std::vector<std::uint8_t>& out) {
   if (stored.size() < 4) {
@@ -23,10 +38,11 @@ Status inflate_record(const DatFile::Impl& f, const DatEntry& entry,
                      std::to_string(stored.size() - 4) + " compressed bytes, first block");
   }
   out.resize(want);
-  z_stream zs{};
-  if (inflateInit(&zs) != Z_OK) {
-    return error(f, ErrorCode::kBadZlib, entry.id, entry.offset, "inflateInit failed");
+  thread_local Inflater inflater;
+  if (!inflater.ok || inflateReset(&inflater.zs) != Z_OK) {
+    return error(f, ErrorCode::kBadZlib, entry.id, entry.offset, "zlib inflateInit failed for");
   }
+  z_stream& zs = inflater.zs;
   zs.next_in = const_cast<Bytef*>(stored.data() + 4);
   zs.avail_in = static_cast<uInt>(stored.size() - 4);
   std::uint8_t extra = 0;
@@ -40,7 +56,6 @@ Status inflate_record(const DatFile::Impl& f, const DatEntry& entry,
     zs.avail_out = 1;
     ret = inflate(&zs, Z_FINISH);
     if (ret == Z_OK || ret == Z_BUF_ERROR || (ret == Z_STREAM_END && zs.avail_out == 0)) {
-      inflateEnd(&zs);
       return error(f, ErrorCode::kBadInflatedSize, entry.id, entry.offset,
                    "zlib stream inflates to more than the stated " + std::to_string(want) +
                        " bytes, first block");
@@ -49,7 +64,6 @@ Status inflate_record(const DatFile::Impl& f, const DatEntry& entry,
   std::uint64_t produced = zs.total_out;
   std::uint64_t consumed = zs.total_in;
   const char* msg = zs.msg;
-  inflateEnd(&zs);
   if (ret == Z_STREAM_END) {
     if (produced != want) {
       return error(f, ErrorCode::kBadInflatedSize, entry.id, entry.offset,

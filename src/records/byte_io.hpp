@@ -17,20 +17,29 @@ std::string hex32(std::uint32_t v);  // "0x13000000"
 
 class ByteReader {
  public:
-  ByteReader(std::span<const std::uint8_t> bytes, std::string what)
-      : bytes_(bytes), what_(std::move(what)) {}
+  // `kind` names the record in messages ("region record 0x13000000"); the text is only built
+  // when an error is recorded, so the happy path allocates nothing.
+  ByteReader(std::span<const std::uint8_t> bytes, const char* kind) : bytes_(bytes), kind_(kind) {
+    if (bytes.size() >= 4) {
+      id_ = std::uint32_t{bytes[0]} | (std::uint32_t{bytes[1]} << 8) |
+            (std::uint32_t{bytes[2]} << 16) | (std::uint32_t{bytes[3]} << 24);
+      has_id_ = true;
+    }
+  }
 
   std::size_t offset() const { return pos_; }
   std::size_t remaining() const { return bytes_.size() - pos_; }
   bool failed() const { return failed_; }
   const Error& error() const { return error_; }
-  const std::string& what() const { return what_; }
+  std::string what() const {
+    return has_id_ ? std::string(kind_) + " record " + hex32(id_) : std::string(kind_) + " record";
+  }
 
   // Records an error (the first one wins) and puts the reader in the failed state.
   void fail(ErrorCode code, const std::string& message) {
     if (failed_) return;
     failed_ = true;
-    error_ = Error{code, what_ + ": " + message};
+    error_ = Error{code, what() + ": " + message};
   }
 
   bool need(std::size_t n, const char* field) {
@@ -122,7 +131,9 @@ class ByteReader {
 
  private:
   std::span<const std::uint8_t> bytes_;
-  std::string what_;
+  const char* kind_;
+  std::uint32_t id_ = 0;
+  bool has_id_ = false;
   std::size_t pos_ = 0;
   bool failed_ = false;
   Error error_{ErrorCode::kTruncated, {}};

@@ -7,9 +7,7 @@ namespace aclight {
 
 Result<Landblock> decode_landblock(std::span<const std::uint8_t> bytes) {
   Landblock b;
-  detail::ByteReader peek(bytes, "landblock");
-  std::uint32_t id = peek.u32("id");
-  detail::ByteReader r(bytes, "landblock record " + detail::hex32(id));
+  detail::ByteReader r(bytes, "landblock");
   if (bytes.size() < kLandblockRecordSize - 1) {
     // The final pad byte is tolerated missing (ACE reads 251 bytes); anything shorter is not.
     return Error{ErrorCode::kTruncated,

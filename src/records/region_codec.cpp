@@ -144,9 +144,7 @@ void decode_sky(ByteReader& r, SkyDesc& s) {
 
 Result<Region> decode_region(std::span<const std::uint8_t> bytes) {
   Region region;
-  ByteReader peek(bytes, "region");
-  std::uint32_t id = peek.u32("id");
-  ByteReader r(bytes, "region record " + detail::hex32(id));
+  ByteReader r(bytes, "region");
   region.id = r.u32("id");
   region.number = r.u32("number");
   std::size_t version_at = r.offset();
