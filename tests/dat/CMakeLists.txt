@@ -1,1 +1,1 @@
-aclight_add_test(test_dat dat_roundtrip_test.cpp dat_malformed_test.cpp dat_handmade_test.cpp)
+aclight_add_test(test_dat dat_roundtrip_test.cpp dat_malformed_test.cpp dat_handmade_test.cpp cli_dat_test.cpp load_region_test.cpp)
