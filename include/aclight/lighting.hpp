@@ -122,7 +122,9 @@ struct NormalsSoA {
 // Packed: one uint32 per vertex, three signed 8-bit components (snorm8): bits 0..7 = x,
 // 8..15 = y, 16..23 = z, 24..31 unused (ignored when decoding, written 0 by pack_normal).
 // Decoding, exactly (docs/lighting.md "Packed normals"):
-//   component = max(float(int8) * float(1/127), -1.0f)     float(1/127) = 0x3C010204
+//   component = float(int8) * float(1/127)     float(1/127) = 0x3C010204, one float multiply
+// (-128, which pack_normal never writes, decodes to -1.0078740; GLSL must write the multiply
+// out rather than use unpackSnorm4x8, which divides and clamps).
 Vec3 unpack_normal(std::uint32_t packed);
 // Encoding: each component clamped to [-1, 1], times 127, rounded to nearest (ties away from 0).
 std::uint32_t pack_normal(Vec3 n);
