@@ -6,3 +6,8 @@ foreach(src IN LISTS ACLIGHT_BENCH_SOURCES)
   target_link_libraries(${name} PRIVATE aclight benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
+# bench_gpu measures the GL renderer when it is built.
+if(TARGET bench_gpu AND TARGET aclight_gl)
+  target_link_libraries(bench_gpu PRIVATE aclight_gl)
+  target_compile_definitions(bench_gpu PRIVATE ACLIGHT_HAVE_GL=1)
+endif()

@@ -12,7 +12,7 @@ out vec4 frag_color;
 void main() {
   vec3 r = normalize(v_ray);
   float up = clamp(r.z, 0.0, 1.0);
-  vec3 c = mix(fog_color.rgb, fog_color.rgb * vec3(0.55, 0.65, 0.85), pow(up, 0.6));
+  vec3 c = mix(fog_color.rgb, fog_color.rgb * vec3(0.55, 0.65, 0.85), smoothstep(0.0, 0.7, up));
   float sl = length(u_sun_dir);
   if (sl > 0.0) {
     vec3 s = u_sun_dir / sl;

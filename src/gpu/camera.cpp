@@ -93,7 +93,7 @@ Camera Camera::perspective_view(const TerrainScene& scene, float aspect) {
   // Eye just inside the south-west corner, above the highest point, looking north-east across
   // the terrain and slightly down, so the far side meets the sky (fogged, as retail fogs).
   const Vec3 target{b.min.x + 0.7f * w, b.min.y + 0.7f * h, b.min.z + 0.25f * (b.max.z - b.min.z)};
-  const Vec3 eye{b.min.x + 0.06f * w, b.min.y + 0.06f * h, b.max.z + 25.0f + 0.01f * size};
+  const Vec3 eye{b.min.x + 0.15f * w, b.min.y + 0.15f * h, b.max.z + 25.0f + 0.01f * size};
   Camera c;
   c.view = look_at(eye, target, Vec3{0.0f, 0.0f, 1.0f});
   c.eye = eye;

@@ -28,7 +28,7 @@ struct Wave {
 };
 struct Params {
   TerrainArea area;
-  double base = 0, water = 0, deep = 0, sand = 0, snow = 0, rock_slope = 1;
+  double base = 0, water = 0, deep = 0, sand = 0, snow = 0, rock_slope = 1, water_floor = 1;
   std::vector<Bump> hills, lakes;
   std::vector<std::array<double, 2>> valley;
   double valley_width = 0.1, valley_depth = 0;
@@ -64,6 +64,7 @@ Result<Params> load_params() {
     p.sand = j.at("sand_band");
     p.snow = j.at("snow_level");
     p.rock_slope = j.at("rock_slope");
+    p.water_floor = j.at("water_floor_scale");
     return p;
   } catch (const std::exception& e) {
     return Error{ErrorCode::kParse, std::string("data/builtin_terrain.json: ") + e.what()};
@@ -160,7 +161,7 @@ Result<std::vector<Landblock>> builtin_terrain(const TerrainArea& area,
           const auto h_of = [&](double ox, double oy) {
             return height_at(p, (wx + ox) / extent, (wy + oy) / extent, wx + ox, wy + oy);
           };
-          const double h = h_of(0, 0);
+          double h = h_of(0, 0);
           const double slope =
               std::hypot(h_of(12, 0) - h_of(-12, 0), h_of(0, 12) - h_of(0, -12)) / 24.0;
           int type;
@@ -181,6 +182,8 @@ Result<std::vector<Landblock>> builtin_terrain(const TerrainArea& area,
           } else {
             type = h < p.base ? 3 : 1;  // LushGrass in the lowlands, Grassland above
           }
+          // Under water the ground is squashed towards the surface, so lakes read as water.
+          if (h < p.water) h = p.water - 1.5 + (h - p.water) * p.water_floor;
           b.height[Landblock::index(x, y)] = nearest_index(table, h);
           b.terrain[Landblock::index(x, y)] = terrain_word(type);
         }

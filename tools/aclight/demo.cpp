@@ -1,0 +1,179 @@
+// aclight demo, the main job of `make demo` (issue 5): renders the builtin region's Sunny day
+// into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day, a
+// perspective view at noon, retail beside legacy at dusk, and the `curves` plot) and prints
+// what it wrote with a short table of the atmosphere at those times.
+#ifdef ACLIGHT_HAVE_GL
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "command.hpp"
+#include "render_common.hpp"
+
+namespace aclight::cli {
+namespace {
+
+struct DemoTime {
+  const char* name;
+  float t;
+};
+// Day fractions inside the Sunny keyframes (ac-formats §8.2): sunrise glow between 0.21 and
+// 0.27, mid-morning, noon, the evening keyframe at 0.9 approached, and deep night.
+constexpr DemoTime kTimes[] = {
+    {"dawn", 0.23f}, {"morning", 0.35f}, {"noon", 0.5f}, {"dusk", 0.88f}, {"night", 0.02f}};
+
+Result<AtmosphereSnapshot> at(const Region& region, float t) {
+  Moment m;
+  m.t = t;
+  m.group = 0;
+  return snapshot_at(region, m);
+}
+
+// Runs another subcommand (e.g. `curves`, owned by the sky area) through the registry, so the
+// demo uses exactly its code and options. Returns its exit code, or -1 when it does not exist.
+int run_subcommand(const std::string& name, std::vector<std::string> args) {
+  for (const CommandSpec& spec : command_registry()) {
+    if (spec.name != name) continue;
+    CLI::App app{spec.help};
+    Runner run = spec.setup(app);
+    std::reverse(args.begin(), args.end());  // CLI11 takes the arguments reversed
+    try {
+      app.parse(args);
+    } catch (const CLI::ParseError& e) {
+      std::fprintf(stderr, "aclight demo: %s: %s\n", name.c_str(), e.what());
+      return 2;
+    }
+    return run();
+  }
+  return -1;
+}
+
+int run_demo(const std::string& out_dir) {
+  auto region = load_region("builtin");
+  if (!region) return fail(region.error());
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return fail("cannot create " + out_dir + ": " + ec.message());
+  auto ctx = GlContext::create();
+  if (!ctx) return fail(ctx.error());
+  std::vector<std::string> wrote;
+
+  std::vector<AtmosphereSnapshot> snaps;
+  for (const DemoTime& d : kTimes) {
+    auto s = at(*region, d.t);
+    if (!s) return fail(s.error());
+    snaps.push_back(*s);
+  }
+
+  // 1. Contact sheet: top views, rows = models, columns = times.
+  TerrainArgs small;
+  auto scene = load_terrain_scene(*region, small);
+  if (!scene) return fail(scene.error());
+  constexpr int kTile = 320;
+  auto top = TerrainRenderer::create(**ctx, *scene, kTile, kTile);
+  if (!top) return fail(top.error());
+  const char* models[] = {"retail-terrain", "legacy-terrain"};
+  std::vector<std::vector<RgbaImage>> rows;
+  for (const char* name : models) {
+    std::vector<RgbaImage> row;
+    for (const AtmosphereSnapshot& s : snaps) {
+      TerrainRenderSettings st;
+      st.width = st.height = kTile;
+      st.camera = Camera::top(*scene);
+      st.model = *LightingModel::from_name(name);
+      if (Status r = (*top)->draw(s, st); !r) return fail(r.error());
+      row.push_back((*top)->read_image());
+    }
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::string> columns;
+  for (std::size_t i = 0; i < std::size(kTimes); ++i) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s  t=%.2f", kTimes[i].name, static_cast<double>(kTimes[i].t));
+    columns.emplace_back(buf);
+  }
+  const RgbaImage sheet = compose_sheet(rows, {"retail-terrain", "legacy-terrain"}, columns,
+                                        "builtin region, day group 0 \"" + snaps[0].day_group_name +
+                                            "\": 4 x 4 landblocks from above");
+  const std::string sheet_path = out_dir + "/contact_sheet.png";
+  if (Status st = write_png_rgba(sheet_path, sheet); !st) return fail(st.error());
+  wrote.push_back(sheet_path);
+
+  // 2. Perspective at noon, and retail beside legacy at dusk, over a larger area.
+  TerrainArgs big;
+  big.blocks = 12;
+  auto wide = load_terrain_scene(*region, big);
+  if (!wide) return fail(wide.error());
+  constexpr int kW = 1280, kH = 720;
+  auto persp = TerrainRenderer::create(**ctx, *wide, kW, kH);
+  if (!persp) return fail(persp.error());
+  TerrainRenderSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.camera = Camera::perspective_view(*wide, float(kW) / float(kH));
+  ps.model = *LightingModel::from_name("retail-terrain");
+  if (Status r = (*persp)->draw(snaps[2], ps); !r) return fail(r.error());
+  RgbaImage noon = (*persp)->read_image();
+  draw_label(noon, 16, 16, "retail-terrain, noon (t = 0.50), perspective", 22);
+  const std::string noon_path = out_dir + "/perspective_noon.png";
+  if (Status st = write_png_rgba(noon_path, noon); !st) return fail(st.error());
+  wrote.push_back(noon_path);
+
+  std::vector<RgbaImage> pair;
+  for (const char* name : models) {
+    ps.model = *LightingModel::from_name(name);
+    if (Status r = (*persp)->draw(snaps[3], ps); !r) return fail(r.error());
+    pair.push_back((*persp)->read_image());
+  }
+  const RgbaImage cmp = compose_sheet({pair}, {}, {"retail-terrain", "legacy-terrain"},
+                                      "dusk (t = 0.88): retail beside the older formula");
+  const std::string cmp_path = out_dir + "/compare_dusk.png";
+  if (Status st = write_png_rgba(cmp_path, cmp); !st) return fail(st.error());
+  wrote.push_back(cmp_path);
+
+  // 3. The curves plot, by the `curves` subcommand itself.
+  const std::string curves_path = out_dir + "/curves.png";
+  const int rc = run_subcommand("curves", {"builtin", "-o", curves_path});
+  if (rc == 0) {
+    wrote.push_back(curves_path);
+  } else {
+    std::fprintf(stderr, "aclight demo: curves %s\n",
+                 rc < 0 ? "is not built in; skipped" : "failed; skipped");
+  }
+
+  std::printf("aclight demo: wrote\n");
+  for (const std::string& w : wrote) std::printf("  %s\n", w.c_str());
+  std::printf("\natmosphere, builtin region, day group 0 (%s):\n", snaps[0].day_group_name.c_str());
+  std::printf("  %-8s %6s %8s %-13s %8s %-24s %-13s %s\n", "time", "t", "amb_lvl", "amb_color",
+              "dir_brt", "sun (toward)", "sun_color", "fog");
+  for (std::size_t i = 0; i < snaps.size(); ++i) {
+    const AtmosphereSnapshot& s = snaps[i];
+    char amb[24], sun[40], sc[24], fog[48];
+    std::snprintf(amb, sizeof amb, "%d,%d,%d", s.amb_color_raw.r, s.amb_color_raw.g,
+                  s.amb_color_raw.b);
+    std::snprintf(sun, sizeof sun, "%.3f,%.3f,%.3f", double(s.sun.x), double(s.sun.y),
+                  double(s.sun.z));
+    std::snprintf(sc, sizeof sc, "%d,%d,%d", s.dir_color_raw.r, s.dir_color_raw.g,
+                  s.dir_color_raw.b);
+    std::snprintf(fog, sizeof fog, "%s %g..%g %d,%d,%d", s.fog.enabled ? "on" : "off",
+                  double(s.fog.min), double(s.fog.max), s.fog.color.r, s.fog.color.g,
+                  s.fog.color.b);
+    std::printf("  %-8s %6.3f %8.4f %-13s %8.4f %-24s %-13s %s\n", kTimes[i].name, double(s.t),
+                double(s.amb_bright), amb, double(s.dir_bright), sun, sc, fog);
+  }
+  return 0;
+}
+
+CommandRegistrar reg{"demo",
+                     "renders and plots the embedded default into out/demo/, prints a summary",
+                     [](CLI::App& app) -> Runner {
+                       auto out = std::make_shared<std::string>("out/demo");
+                       app.add_option("-o,--out-dir", *out, "output folder")->capture_default_str();
+                       return [out] { return run_demo(*out); };
+                     }};
+
+}  // namespace
+}  // namespace aclight::cli
+
+#endif  // ACLIGHT_HAVE_GL

@@ -1,0 +1,102 @@
+// aclight render: lit terrain to PNG (issue 5). --compare renders a second model beside the
+// first, with labels.
+#ifdef ACLIGHT_HAVE_GL
+
+#include <cstdio>
+#include <memory>
+
+#include "command.hpp"
+#include "moment.hpp"
+#include "render_common.hpp"
+
+namespace aclight::cli {
+namespace {
+
+struct RenderArgs {
+  std::string region;
+  TerrainArgs terrain;
+  std::string view = "top";
+  std::string size;
+  MomentArgs moment;
+  std::string model = "retail-terrain";
+  std::string compare;
+  std::string albedo = "palette";
+  std::string output;
+};
+
+int run(const RenderArgs& a) {
+  auto region = load_region(a.region);
+  if (!region) return fail(region.error());
+  auto moment = to_moment(a.moment);
+  if (!moment) return fail(moment.error());
+  auto snapshot = snapshot_at(*region, *moment);
+  if (!snapshot) return fail(snapshot.error());
+  auto model = model_by_name(a.model);
+  if (!model) return fail(model.error());
+  std::optional<LightingModel> second;
+  if (!a.compare.empty()) {
+    auto m = model_by_name(a.compare);
+    if (!m) return fail(m.error());
+    second = *m;
+  }
+  if (a.view != "top" && a.view != "perspective")
+    return fail("--view: top or perspective, got \"" + a.view + "\"");
+  if (a.albedo != "palette" && a.albedo != "white")
+    return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
+  std::pair<int, int> size = a.view == "top" ? std::make_pair(768, 768) : std::make_pair(1280, 720);
+  if (!a.size.empty()) {
+    auto s = parse_size(a.size);
+    if (!s) return fail(s.error());
+    size = *s;
+  }
+  auto scene = load_terrain_scene(*region, a.terrain);
+  if (!scene) return fail(scene.error());
+  auto ctx = GlContext::create();
+  if (!ctx) return fail(ctx.error());
+
+  TerrainRenderSettings settings;
+  settings.width = size.first;
+  settings.height = size.second;
+  settings.camera = a.view == "top"
+                        ? Camera::top(*scene)
+                        : Camera::perspective_view(*scene, float(size.first) / float(size.second));
+  settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
+  settings.model = *model;
+  auto renderer = TerrainRenderer::create(**ctx, *scene, size.first, size.second);
+  if (!renderer) return fail(renderer.error());
+  if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());
+  RgbaImage image = (*renderer)->read_image();
+  if (second) {
+    settings.model = *second;
+    if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());
+    char title[160];
+    std::snprintf(title, sizeof title, "%s  t = %.4f  day group %d (%s)", region->name.c_str(),
+                  static_cast<double>(snapshot->t), snapshot->day_group,
+                  snapshot->day_group_name.c_str());
+    image = compose_sheet({{image, (*renderer)->read_image()}}, {}, {a.model, a.compare}, title);
+  }
+  if (Status st = write_png_rgba(a.output, image); !st) return fail(st.error());
+  std::printf("wrote %s (%dx%d)\n", a.output.c_str(), image.width, image.height);
+  return 0;
+}
+
+CommandRegistrar reg{
+    "render", "lit terrain to PNG; --compare puts two models side by side",
+    [](CLI::App& app) -> Runner {
+      auto a = std::make_shared<RenderArgs>();
+      app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
+      add_terrain_options(app, a->terrain);
+      app.add_option("--view", a->view, "top or perspective")->capture_default_str();
+      app.add_option("--size", a->size, "WxH (default 768x768 top, 1280x720 perspective)");
+      add_moment_options(app, a->moment);
+      app.add_option("--model", a->model, "lighting model")->capture_default_str();
+      app.add_option("--compare", a->compare, "a second model, rendered beside the first");
+      app.add_option("--albedo", a->albedo, "palette or white")->capture_default_str();
+      app.add_option("-o,--output", a->output, "output PNG")->required();
+      return [a] { return run(*a); };
+    }};
+
+}  // namespace
+}  // namespace aclight::cli
+
+#endif  // ACLIGHT_HAVE_GL

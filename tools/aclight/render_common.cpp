@@ -1,0 +1,103 @@
+// Terrain selection and small parsers shared by `render` and `demo`.
+#ifdef ACLIGHT_HAVE_GL
+
+#include "render_common.hpp"
+
+#include <cstdlib>
+
+#if __has_include("aclight/dat.hpp")
+#include "aclight/dat.hpp"
+#define ACLIGHT_CLI_HAVE_DAT 1
+#endif
+
+namespace aclight::cli {
+
+void add_terrain_options(CLI::App& app, TerrainArgs& args) {
+  app.add_option(
+         "--terrain", args.terrain,
+         "builtin (procedural, data/builtin_terrain.json), flat, or a client_cell_1.dat path")
+      ->capture_default_str();
+  app.add_option("--block", args.block,
+                 "south-west landblock 0xXXYY (default: the builtin area's)");
+  app.add_option("--blocks", args.blocks,
+                 "landblocks per side (default 4 for builtin, 2 for a dat)");
+}
+
+namespace {
+
+Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
+  TerrainArea area = builtin_terrain_area();
+  area.blocks = args.blocks > 0 ? args.blocks : default_blocks;
+  if (!args.block.empty()) {
+    char* end = nullptr;
+    const unsigned long v = std::strtoul(args.block.c_str(), &end, 16);
+    if (end == args.block.c_str() || *end != '\0' || v > 0xFFFF) {
+      return Error{ErrorCode::kParse, "--block: expected 0xXXYY, got \"" + args.block + "\""};
+    }
+    area.block_x = static_cast<int>(v >> 8);
+    area.block_y = static_cast<int>(v & 0xFF);
+  }
+  if (Status st = validate_terrain_area(area); !st) return st.error();
+  return area;
+}
+
+}  // namespace
+
+Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args) {
+  if (args.terrain == "builtin" || args.terrain == "flat") {
+    auto area = area_from(args, args.terrain == "flat" ? 2 : builtin_terrain_area().blocks);
+    if (!area) return area.error();
+    const auto table = terrain_height_table(region);
+    auto blocks = args.terrain == "flat" ? flat_terrain(*area) : builtin_terrain(*area, table);
+    if (!blocks) return blocks.error();
+    return make_terrain_scene(*blocks, table);
+  }
+#ifdef ACLIGHT_CLI_HAVE_DAT
+  auto area = area_from(args, 2);
+  if (!area) return area.error();
+  auto dat = DatFile::open(args.terrain);
+  if (!dat) return dat.error();
+  std::vector<Landblock> blocks;
+  for (int bx = 0; bx < area->blocks; ++bx) {
+    for (int by = 0; by < area->blocks; ++by) {
+      const std::uint32_t id = landblock_id(area->block_x + bx, area->block_y + by);
+      auto bytes = dat->read(id);
+      if (!bytes) return bytes.error();
+      auto lb = decode_landblock(*bytes);
+      if (!lb) return lb.error();
+      blocks.push_back(*lb);
+    }
+  }
+  return make_terrain_scene(blocks, region.land_defs.land_height_table);
+#else
+  return Error{ErrorCode::kUnsupported,
+               "--terrain " + args.terrain + ": cell dat reading is not built in"};
+#endif
+}
+
+Result<std::pair<int, int>> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos)
+    return Error{ErrorCode::kParse, "--size: expected WxH, got \"" + text + "\""};
+  char* e1 = nullptr;
+  char* e2 = nullptr;
+  const long w = std::strtol(text.c_str(), &e1, 10);
+  const long h = std::strtol(text.c_str() + x + 1, &e2, 10);
+  if (e1 != text.c_str() + x || *e2 != '\0' || w < 16 || h < 16 || w > 8192 || h > 8192) {
+    return Error{ErrorCode::kParse,
+                 "--size: expected WxH with 16 <= W, H <= 8192, got \"" + text + "\""};
+  }
+  return std::make_pair(static_cast<int>(w), static_cast<int>(h));
+}
+
+Result<LightingModel> model_by_name(const std::string& name) {
+  if (auto m = LightingModel::from_name(name)) return *m;
+  std::string names;
+  for (std::string_view n : lighting_model_names())
+    names += (names.empty() ? "" : ", ") + std::string(n);
+  return Error{ErrorCode::kParse, "unknown model \"" + name + "\" (one of " + names + ")"};
+}
+
+}  // namespace aclight::cli
+
+#endif  // ACLIGHT_HAVE_GL

@@ -1,0 +1,34 @@
+// Shared by `render` and `demo`: terrain selection (--terrain, --block, --blocks), image size
+// parsing and the model-name lookup.
+#pragma once
+
+#ifdef ACLIGHT_HAVE_GL
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "aclight/builtin_terrain.hpp"
+#include "aclight/gl.hpp"
+#include "aclight/region.hpp"
+#include "aclight/result.hpp"
+
+namespace aclight::cli {
+
+struct TerrainArgs {
+  std::string terrain = "builtin";  // builtin | flat | CELL.dat
+  std::string block;                // 0xXXYY, the south-west block
+  int blocks = 0;                   // per side; 0 = the default
+};
+
+void add_terrain_options(CLI::App& app, TerrainArgs& args);
+// The landblocks the arguments name and their scene (height table: terrain_height_table for
+// builtin/flat, the region's own table for a cell dat, as retail uses it).
+Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args);
+// "WxH" → (W, H), each 16..8192.
+Result<std::pair<int, int>> parse_size(const std::string& text);
+Result<LightingModel> model_by_name(const std::string& name);
+
+}  // namespace aclight::cli
+
+#endif  // ACLIGHT_HAVE_GL
