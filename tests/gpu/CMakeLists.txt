@@ -2,10 +2,16 @@ aclight_add_test(test_ubo ubo_test.cpp)
 
 if(TARGET aclight_gl)
   # GL tests: real OpenGL on llvmpipe through EGL (they skip only when no EGL device exists).
-  add_executable(test_gl gl_program_test.cpp gl_parity_test.cpp gl_render_test.cpp)
+  add_executable(test_gl gl_program_test.cpp gl_parity_test.cpp gl_render_test.cpp gl_cli_test.cpp)
   target_link_libraries(test_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
   target_include_directories(test_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(test_gl PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(test_gl PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             ACLIGHT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+  if(TARGET aclight_cli)
+    # The done-when check runs the real command line.
+    add_dependencies(test_gl aclight_cli)
+    target_compile_definitions(test_gl PRIVATE ACLIGHT_CLI_PATH="$<TARGET_FILE:aclight_cli>")
+  endif()
   # Under ASan, Mesa's process-lifetime allocations are suppressed, not the tests.
   gtest_discover_tests(test_gl DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600

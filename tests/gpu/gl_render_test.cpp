@@ -168,7 +168,7 @@ TEST(GlRenderTests, MultiBlockTopViewMatchesCpu) {
 
 TEST(GlRenderTests, FlatGroundAtNoonIsTheTruncatedNoonColour) {
   ACLIGHT_REQUIRE_GL(ctx);
-  const Region region = synthetic_region(1);
+  const Region& region = builtin_region();
   Moment m;
   m.t = 0.5f;
   m.group = 0;
