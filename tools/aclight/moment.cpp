@@ -5,7 +5,19 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "command.hpp"
+
 namespace aclight::cli {
+
+int fail_usage(const Error& error) {
+  (void)fail(error);
+  return 2;
+}
+
+int fail_usage(const std::string& message) {
+  (void)fail(message);
+  return 2;
+}
 
 void add_moment_options(CLI::App& app, MomentArgs& args) {
   CLI::Option_group* when = app.add_option_group("moment", "when to evaluate (exactly one)");

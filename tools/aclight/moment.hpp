@@ -25,6 +25,10 @@ void add_moment_options(CLI::App& app, MomentArgs& args);
 // not via double), --group as a non-negative int. Errors name the option.
 Result<Moment> to_moment(const MomentArgs& args);
 
+// Bad arguments are usage errors: "aclight: <message>" on stderr, exit code 2 (command.hpp).
+int fail_usage(const Error& error);
+int fail_usage(const std::string& message);
+
 // Parses a finite number, the whole string; nullopt otherwise.
 std::optional<double> parse_double(const std::string& text);
 std::optional<float> parse_float(const std::string& text);

@@ -1,0 +1,93 @@
+// `aclight light REGION (--time S | --t F) [--group N] --normal X,Y,Z --model M [--json]`: one
+// vertex's colour under the snapshot at that moment, with a LightingModel preset (lighting.hpp).
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "aclight/lighting.hpp"
+#include "aclight/sky.hpp"
+#include "command.hpp"
+#include "moment.hpp"
+#include "sky_json.hpp"
+
+namespace aclight::cli {
+namespace {
+
+struct LightArgs {
+  std::string region;
+  MomentArgs moment;
+  std::string normal;
+  std::string model;
+  bool json = false;
+};
+
+std::optional<Vec3> parse_vec3(const std::string& text) {
+  float v[3];
+  std::size_t pos = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t end = text.find(',', pos);
+    if ((i < 2) == (end == std::string::npos)) return std::nullopt;
+    const std::optional<float> x =
+        parse_float(text.substr(pos, end == std::string::npos ? std::string::npos : end - pos));
+    if (!x) return std::nullopt;
+    v[i] = *x;
+    pos = end + 1;
+  }
+  return Vec3{v[0], v[1], v[2]};
+}
+
+int run_light(const LightArgs& args) {
+  Result<Moment> moment = to_moment(args.moment);
+  if (!moment) return fail_usage(moment.error());
+  const std::optional<Vec3> normal = parse_vec3(args.normal);
+  if (!normal)
+    return fail_usage("--normal: '" + args.normal + "' is not X,Y,Z (three finite numbers)");
+  const std::optional<LightingModel> model = LightingModel::from_name(args.model);
+  if (!model) {
+    std::string names;
+    for (std::string_view n : lighting_model_names())
+      names += (names.empty() ? "" : ", ") + std::string(n);
+    return fail_usage("--model: unknown model '" + args.model + "' (one of: " + names + ")");
+  }
+  Result<Region> region = load_region_arg(args.region);
+  if (!region) return fail(region.error());
+  Result<AtmosphereSnapshot> snap = snapshot_at(*region, *moment);
+  if (!snap) return fail(snap.error());
+  const FrameLighting frame = make_frame_lighting(snap->lighting(), *model);
+  const Rgb rgb = light_vertex(frame, *normal);
+  const Rgba8 rgb8 = to_rgba8(rgb);
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["model"] = std::string(model->name());
+    j["normal"] = json_vec3(*normal);
+    j["t"] = json_float(snap->t);
+    j["day_group"] = snap->day_group;
+    j["rgb"] = {json_float(rgb.r), json_float(rgb.g), json_float(rgb.b)};
+    j["rgb8"] = {rgb8.r, rgb8.g, rgb8.b};
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << model->name() << " at t " << json_float(snap->t).dump() << " (group "
+            << snap->day_group << "): rgb (" << json_float(rgb.r).dump() << ", "
+            << json_float(rgb.g).dump() << ", " << json_float(rgb.b).dump() << "), rgb8 ("
+            << int{rgb8.r} << ", " << int{rgb8.g} << ", " << int{rgb8.b} << ")\n";
+  return 0;
+}
+
+CommandRegistrar reg{
+    "light", "one vertex's colour at a moment under a lighting model", [](CLI::App& app) -> Runner {
+      auto args = std::make_shared<LightArgs>();
+      app.add_option("REGION", args->region, "client_portal.dat, region JSON, or 'builtin'")
+          ->required();
+      add_moment_options(app, args->moment);
+      app.add_option("--normal", args->normal, "vertex normal X,Y,Z (AC space, z up)")->required();
+      app.add_option("--model", args->model,
+                     "lighting model: retail-terrain, retail-object, seed, "
+                     "legacy-terrain, legacy-mesh, legacy-sky")
+          ->required();
+      app.add_flag("--json", args->json, "print one JSON object");
+      return [args] { return run_light(*args); };
+    }};
+
+}  // namespace
+}  // namespace aclight::cli

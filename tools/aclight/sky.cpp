@@ -1,0 +1,82 @@
+// `aclight sky REGION (--time S | --t F) [--group N] [--json]`: the atmosphere snapshot one light
+// tick produces at that moment (minimum ambient applied, no override; spec retail-behaviour §2,
+// §3.3): lighting, fog and sky objects.
+#include "aclight/sky.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "moment.hpp"
+#include "sky_json.hpp"
+
+namespace aclight::cli {
+namespace {
+
+struct SkyArgs {
+  std::string region;
+  MomentArgs moment;
+  bool json = false;
+};
+
+std::string rgb_text(Color8 c) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%u, %u, %u)", c.r, c.g, c.b);
+  return buf;
+}
+
+std::string f(float v) {
+  return json_float(v).dump();
+}
+
+int run_sky(const SkyArgs& args) {
+  Result<Moment> moment = to_moment(args.moment);
+  if (!moment) return fail_usage(moment.error());
+  Result<Region> region = load_region_arg(args.region);
+  if (!region) return fail(region.error());
+  Result<AtmosphereSnapshot> snap = snapshot_at(*region, *moment);
+  if (!snap) return fail(snap.error());
+  const AtmosphereSnapshot& s = *snap;
+  if (args.json) {
+    std::cout << snapshot_json(s).dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "t " << f(s.t) << ", year " << s.year << ", day " << s.day << ", day group "
+            << s.day_group << " \"" << s.day_group_name << "\"\n";
+  std::cout << "  ambient level " << f(s.amb_bright) << " (raw " << f(s.ambient_level_raw)
+            << "), colour " << rgb_text(s.amb_color_raw) << "\n";
+  std::cout << "  sun (" << f(s.sun.x) << ", " << f(s.sun.y) << ", " << f(s.sun.z) << "), |sun| "
+            << f(s.dir_bright) << ", colour " << rgb_text(s.dir_color_raw) << "\n";
+  std::cout << "  object ambient " << f(s.object_ambient_intensity) << "\n";
+  if (s.fog.enabled) {
+    std::cout << "  fog " << f(s.fog.min) << " .. " << f(s.fog.max) << ", colour "
+              << rgb_text(s.fog.color) << "\n";
+  } else {
+    std::cout << "  fog: not defined by the keyframes at this moment\n";
+  }
+  std::cout << "  sky objects:\n";
+  for (std::size_t i = 0; i < s.sky_objects.size(); ++i) {
+    const SkyObjectState& o = s.sky_objects[i];
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "    [%zu] gfx 0x%08X %-7s rotation %s heading %s\n", i,
+                  o.gfx_id, o.gfx_id ? "visible" : "hidden", f(o.rotation).c_str(),
+                  f(o.heading).c_str());
+    std::cout << buf;
+  }
+  return 0;
+}
+
+CommandRegistrar reg{"sky", "the atmosphere snapshot at a moment (lighting, fog, sky objects)",
+                     [](CLI::App& app) -> Runner {
+                       auto args = std::make_shared<SkyArgs>();
+                       app.add_option("REGION", args->region,
+                                      "client_portal.dat, region JSON, or 'builtin'")
+                           ->required();
+                       add_moment_options(app, args->moment);
+                       app.add_flag("--json", args->json, "print one JSON object");
+                       return [args] { return run_sky(*args); };
+                     }};
+
+}  // namespace
+}  // namespace aclight::cli
