@@ -133,6 +133,11 @@ struct BatchOptions {
   // 0: the pool's default (every hardware thread) for batches large enough to pay for it;
   // 1: the calling thread only; N: at most N threads.
   unsigned threads = 0;
+  // RGBA8 outputs: write with non-temporal (streaming) stores, which bypass the caches and save
+  // the read-for-ownership of the destination. kAuto streams batches whose output is at least
+  // 64 MiB (bigger than any last-level cache); results are identical either way.
+  enum class Stores : std::uint8_t { kAuto, kCached, kStreaming };
+  Stores stores = Stores::kAuto;
 };
 
 // Batch lighting: out[i] = light_vertex(frame, normal i) (or to_rgba8 of it), bit for bit, for

@@ -20,12 +20,11 @@ constexpr std::size_t kParallelMin = std::size_t{1} << 16;
 // Chunks start on multiples of this many vertices, so every chunk begins on a cache line in
 // every layout (64 vertices = 256 bytes of packed normals or RGBA8).
 constexpr std::size_t kChunkAlign = 64;
-// RGBA8 batches writing at least this many bytes use non-temporal (streaming) stores: the
-// output then bypasses the caches and costs no read-for-ownership traffic.
-constexpr std::size_t kStreamMinBytes = std::size_t{4} << 40;
-
-// Work is cut into tasks of this many vertices (256 KiB of packed normals: a task's input and
-// output fit the L2 cache), handed out dynamically to the pool's threads.
+// With BatchOptions::Stores::kAuto, RGBA8 batches writing at least this many bytes use
+// non-temporal (streaming) stores.
+constexpr std::size_t kStreamMinBytes = std::size_t{64} << 20;
+// Work is cut into tasks of at most this many vertices (256 KiB of packed normals: a task's
+// input and output fit the L2 cache), handed out dynamically to the pool's threads.
 constexpr std::size_t kTaskVertices = std::size_t{1} << 16;
 
 template <class Fn>
@@ -58,7 +57,15 @@ float* floats(std::span<Rgb> v) {
 std::uint8_t* bytes(std::span<Rgba8> v) {
   return reinterpret_cast<std::uint8_t*>(v.data());
 }
-bool stream_for(std::span<Rgba8> out) {
+bool stream_for(std::span<Rgba8> out, BatchOptions o) {
+  switch (o.stores) {
+    case BatchOptions::Stores::kCached:
+      return false;
+    case BatchOptions::Stores::kStreaming:
+      return true;
+    case BatchOptions::Stores::kAuto:
+      break;
+  }
   return out.size() * sizeof(Rgba8) >= kStreamMinBytes;
 }
 
@@ -93,7 +100,7 @@ void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rg
   assert(normals.x.size() == out.size() && normals.y.size() == out.size() &&
          normals.z.size() == out.size());
   const k::KernelFrame f = k::kernel_frame(frame);
-  const bool stream = stream_for(out);
+  const bool stream = stream_for(out, options);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
     k::soa_rgba8(f, normals.x.data() + b, normals.y.data() + b, normals.z.data() + b,
                  bytes(out) + 4 * b, n, stream);
@@ -104,7 +111,7 @@ void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, s
                     BatchOptions options) {
   assert(normals.size() == out.size());
   const k::KernelFrame f = k::kernel_frame(frame);
-  const bool stream = stream_for(out);
+  const bool stream = stream_for(out, options);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
     k::aos_rgba8(f, floats(normals) + 3 * b, bytes(out) + 4 * b, n, stream);
   });
@@ -114,7 +121,7 @@ void light_vertices_packed(const FrameLighting& frame, std::span<const std::uint
                            std::span<Rgba8> out, BatchOptions options) {
   assert(normals.size() == out.size());
   const k::KernelFrame f = k::kernel_frame(frame);
-  const bool stream = stream_for(out);
+  const bool stream = stream_for(out, options);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
     k::packed_rgba8(f, normals.data() + b, bytes(out) + 4 * b, n, stream);
   });

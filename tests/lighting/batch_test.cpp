@@ -210,6 +210,7 @@ TEST_F(BatchPerTarget, EveryTailLengthAndOffset) {
     for (std::size_t n = 0; n <= 49; ++n) {
       for (std::size_t offset : {0u, 1u, 3u, 7u}) {
         check_all(rng.frame(), b, offset, n, {}, t);
+        check_all(rng.frame(), b, offset, n, {.stores = BatchOptions::Stores::kStreaming}, t);
       }
     }
   });
@@ -246,12 +247,13 @@ TEST_F(BatchPerTarget, MillionRandomNormals) {
 TEST_F(BatchPerTarget, LargeBatchesThreadedAndStreamed) {
   Rng rng(4);
   Buffers b;
-  const std::size_t n = (std::size_t{1} << 20) + 1237;  // > 4 MiB of RGBA8: streams
+  const std::size_t n = (std::size_t{1} << 20) + 1237;
   b.fill(rng, n + 16);
   for_each_target([&](const std::string& t) {
     check_all(rng.frame(), b, 0, n, {}, t);
-    check_all(rng.frame(), b, 3, n, {.threads = 2}, t);      // streaming head of 13 or 1 vertices
-    check_all(rng.frame(), b, 1, 70001, {.threads = 3}, t);  // threaded, not streamed
+    // Streaming stores behind a misaligned head (13, 5, 1 or 0 vertices before alignment).
+    check_all(rng.frame(), b, 3, n, {.threads = 2, .stores = BatchOptions::Stores::kStreaming}, t);
+    check_all(rng.frame(), b, 1, 70001, {.threads = 3}, t);  // three threads capped to the pool
   });
 }
 

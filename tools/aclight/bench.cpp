@@ -146,9 +146,16 @@ int run_bench(bool json, int repeats, unsigned threads_opt) {
   const NormalsSoA soa{sx.cspan(), sy.cspan(), sz.cspan()};
 
   std::vector<Layout> layouts;
+  BatchOptions cached = opt, streaming = opt;
+  cached.stores = BatchOptions::Stores::kCached;
+  streaming.stores = BatchOptions::Stores::kStreaming;
   layouts.push_back({"packed_snorm8_to_rgba8",
                      4 + 4,
-                     [&] { light_vertices_packed(frame, packed.cspan(), rgba.span(), opt); },
+                     [&] { light_vertices_packed(frame, packed.cspan(), rgba.span(), cached); },
+                     {}});
+  layouts.push_back({"packed_snorm8_to_rgba8_streaming_stores",
+                     4 + 4,
+                     [&] { light_vertices_packed(frame, packed.cspan(), rgba.span(), streaming); },
                      {}});
   layouts.push_back(
       {"soa_float_to_rgba8", 12 + 4, [&] { light_vertices(frame, soa, rgba.span(), opt); }, {}});
