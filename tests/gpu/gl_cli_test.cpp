@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "aclight/synthetic.hpp"
 #include "gpu/gl_test_support.hpp"
 
 namespace aclight {
@@ -62,6 +63,27 @@ TEST(GlCliTests, CompareWritesASideBySideImage) {
   ASSERT_TRUE(img.ok()) << img.error().message;
   EXPECT_GT(img->width, 2 * 320);
   EXPECT_GT(img->height, 180);
+}
+
+TEST(GlCliTests, RendersLandblocksFromACellDat) {
+  ACLIGHT_REQUIRE_GL(ctx);
+  const std::string dat = std::string(ACLIGHT_TEST_TMP) + "/world3x3.dat";
+  SyntheticWorldOptions opt;
+  opt.blocks_x = opt.blocks_y = 3;
+  ASSERT_TRUE(write_synthetic_world(dat, opt).ok());
+  const std::string out = std::string(ACLIGHT_TEST_TMP) + "/from_dat.png";
+  ASSERT_EQ(run("render builtin --terrain \"" + dat +
+                "\" --block 0x0101 --blocks 2 --size 64x64 --t 0.5 "
+                "--group 0 -o \"" +
+                out + "\""),
+            0);
+  auto img = read_png_rgba(out);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  EXPECT_EQ(img->width, 64);
+  // Blocks (2, 2) .. (3, 3) are partly outside the 3 x 3 world: a clean error naming the record.
+  EXPECT_NE(run("render builtin --terrain \"" + dat + "\" --block 0x0202 --blocks 2 --t 0.5 -o \"" +
+                out + "\" 2>/dev/null"),
+            0);
 }
 
 TEST(GlCliTests, BadArgumentsFailCleanly) {
