@@ -134,7 +134,7 @@ int run_demo(const std::string& out_dir) {
 
   // 3. The curves plot, by the `curves` subcommand itself.
   const std::string curves_path = out_dir + "/curves.png";
-  const int rc = run_subcommand("curves", {"builtin", "-o", curves_path});
+  const int rc = run_subcommand("curves", {"builtin", "--group", "0", "-o", curves_path});
   if (rc == 0) {
     wrote.push_back(curves_path);
   } else {
