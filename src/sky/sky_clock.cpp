@@ -72,7 +72,6 @@ bool SkyClock::set_environs(int option) {
 void SkyClock::set_override(const EnvironsOverride& values) {
   override_enabled_ = true;
   override_ = values;
-  override_.fog_min = values.fog_min;
   transition_ = 0.0f;
 }
 
