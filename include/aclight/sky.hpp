@@ -217,6 +217,8 @@ class SkyClock {
   // GameTime.TimeZeroDelta (spec §1.1 item 3); forces the hour to be recomputed.
   void set_time_zero_delta(double seconds);
 
+  // The GameTime state after the last advance (the constructor state before any).
+  CalendarTime calendar_time() const { return clock_ ? clock_->state() : CalendarTime{}; }
   double next_tick() const { return next_tick_; }
   double next_light_tick() const { return next_light_tick_; }
   const SkyClockOptions& options() const { return options_; }

@@ -114,6 +114,24 @@ TEST(ClockCadence, LandscapeUnloadedStopsUpdates) {
   EXPECT_TRUE(clock.advance(10.0).relit);
 }
 
+TEST(ClockCadence, TimeZeroDeltaBackwardsMakesTNegative) {
+  // Spec §1.1 item 3, §1.4 item 6: day 30 began at 225000; moving game time back 200 s from
+  // 225100 re-runs CalcTimeOfDay (time_of_next_event = 0) but not CalcDayBegin, so the day stays
+  // 30 and t = float(−100/7620) = 0xBC57035C, which the next light tick uses (extrapolating
+  // before key 0).
+  SkyClock clock;
+  ASSERT_TRUE(clock.set_region(region_with({sunny_group()})).ok());
+  (void)clock.advance(225100.0);
+  EXPECT_EQ(clock.calendar_time().day, 30);
+  clock.set_time_zero_delta(-200.0);
+  ASSERT_TRUE(clock.advance(225104.0).ticked);  // next tick was 225103
+  const CalendarTime c = clock.calendar_time();
+  EXPECT_EQ(c.day, 30);
+  EXPECT_EQ(c.hour, 0);
+  // game time 224904: f = −96/7620 → python3 float 0xBC4E69A0.
+  EXPECT_EQ(bits(c.t), 0xBC4E69A0u);
+}
+
 // A one-key group: the same lighting and fog at every t. Ambient 0.5f (200,100,50);
 // fog 10..1000 (20,40,60).
 Region constant_region() {
