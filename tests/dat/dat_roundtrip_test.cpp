@@ -233,3 +233,44 @@ TEST(DatRoundTrip, SyntheticWorldSmall) {
 
 }  // namespace
 }  // namespace aclight
+
+namespace aclight {
+namespace {
+
+TEST(DatRoundTrip, WholeSyntheticWorld) {
+  // 255 x 255 = 65,025 landblocks: more than 62^2 - 1 = 3843, so the tree has 3 levels.
+  test::TempDir dir;
+  std::string path = dir.file("client_cell_1.dat");
+  ASSERT_TRUE(write_synthetic_world(path).ok());
+  auto dat = DatFile::open(path);
+  ASSERT_TRUE(dat.ok()) << dat.error().message;
+  auto stats = dat->tree_stats();
+  ASSERT_TRUE(stats.ok());
+  EXPECT_EQ(stats->depth, 3);
+  EXPECT_EQ(stats->entries, 65025u);
+  auto entries = dat->entries();
+  ASSERT_TRUE(entries.ok());
+  ASSERT_EQ(entries->size(), 65025u);
+  EXPECT_EQ(entries->front().id, 0x0000FFFFu);
+  EXPECT_EQ(entries->back().id, 0xFEFEFFFFu);
+  std::vector<std::uint8_t> buf;
+  int checked = 0;
+  for (std::size_t i = 0; i < entries->size(); i += 97) {
+    const DatEntry& e = (*entries)[i];
+    ASSERT_TRUE(dat->read_into(e, buf).ok());
+    auto lb = decode_landblock(buf);
+    ASSERT_TRUE(lb.ok());
+    EXPECT_EQ(*lb, synthetic_landblock(lb->block_x(), lb->block_y()));
+    ++checked;
+  }
+  EXPECT_GT(checked, 600);
+  for (auto [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {254, 254}, {0xA9, 0xB4}, {128, 3}}) {
+    auto e = dat->find(landblock_id(x, y));
+    ASSERT_TRUE(e.ok()) << e.error().message;
+    EXPECT_EQ(e->size, kLandblockRecordSize);
+  }
+  EXPECT_EQ(dat->find(landblock_id(255, 0)).error().code, ErrorCode::kNotFound);
+}
+
+}  // namespace
+}  // namespace aclight
