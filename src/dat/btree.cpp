@@ -86,9 +86,9 @@ struct Walker {
 Result<DatEntry> DatFile::find(std::uint32_t id) const {
   const Impl& f = *impl_;
   std::uint32_t offset = static_cast<std::uint32_t>(f.header.root);
-  std::uint32_t path[kDatMaxTreeDepth + 1];
+  std::uint32_t path[kDatMaxTreeDepth];
   dat::Node node;
-  for (int depth = 0; depth <= kDatMaxTreeDepth; ++depth) {
+  for (int depth = 0; depth < kDatMaxTreeDepth; ++depth) {
     for (int k = 0; k < depth; ++k) {
       if (path[k] == offset) {
         return dat::error(f, ErrorCode::kTreeLoop, id, offset,
@@ -109,7 +109,7 @@ Result<DatEntry> DatFile::find(std::uint32_t id) const {
     std::uint32_t child = node.branches[it - begin];
     if (dat::no_child(child)) break;
     offset = child;
-    if (depth == kDatMaxTreeDepth) {
+    if (depth + 1 == kDatMaxTreeDepth) {
       return dat::error(f, ErrorCode::kTreeTooDeep, id, offset,
                         "B-tree deeper than " + std::to_string(kDatMaxTreeDepth) + " levels, node");
     }

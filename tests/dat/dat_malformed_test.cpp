@@ -260,8 +260,14 @@ TEST_F(DatMalformed, TreeTooDeep) {
   auto all = dat->entries();
   ASSERT_FALSE(all.ok());
   EXPECT_EQ(all.error().code, ErrorCode::kTreeTooDeep);
-  // Within the bound the same shape is fine (and empty).
-  bytes_ = deep_tree(kDatMaxTreeDepth - 1);
+  // One level past the bound fails in both paths too.
+  bytes_ = deep_tree(kDatMaxTreeDepth + 1);
+  auto over = open();
+  ASSERT_TRUE(over.ok());
+  EXPECT_EQ(over->find(0x1234).error().code, ErrorCode::kTreeTooDeep);
+  EXPECT_EQ(over->entries().error().code, ErrorCode::kTreeTooDeep);
+  // At the bound the same shape is fine (and empty).
+  bytes_ = deep_tree(kDatMaxTreeDepth);
   auto ok = open();
   ASSERT_TRUE(ok.ok());
   EXPECT_EQ(ok->find(0x1234).error().code, ErrorCode::kNotFound);
