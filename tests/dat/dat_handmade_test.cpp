@@ -30,7 +30,7 @@ struct Handmade {
   struct E {
     std::uint32_t id, offset, size;
   };
-  // A node in two chained blocks. `branches` fills from slot 0; other slots get `filler`.
+  // A node in two chained blocks (one when it fits). `branches` fills from slot 0; other slots get `filler`.
   std::uint32_t node(const std::vector<std::uint32_t>& branches, const std::vector<E>& entries,
                      std::uint32_t filler) {
     std::vector<std::uint8_t> n(pre_tod ? 62 * 4 + 4 + 61 * 12 : 1716, 0);
@@ -53,6 +53,11 @@ struct Handmade {
         put_u32(n, at + 16, 1234567890u);
         put_u32(n, at + 20, 42);
       }
+    }
+    if (n.size() <= kBs - 4) {  // a pre-ToD node (984 bytes) fits one block
+      std::uint32_t at = alloc(1);
+      std::copy(n.begin(), n.end(), b.begin() + at + 4);
+      return at;
     }
     std::uint32_t at = alloc(2);
     put_u32(b, at, at + kBs);
