@@ -1,4 +1,4 @@
-# Installable package (issue 6, docs/building.md "Installing"): headers, the static libraries
+# Installable package (issue 6, docs/install.md): headers, the static libraries
 # (aclight, aclight_gl), the shared library libaclight.so (the same objects as the static core,
 # including the C API of include/aclight/aclight.h), the CLI, shaders, a CMake package
 # (find_package(aclight) → aclight::aclight, aclight::aclight_shared, aclight::aclight_gl) and

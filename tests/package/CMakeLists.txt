@@ -1,6 +1,6 @@
 # Installs this build into a temporary prefix and builds tests/package/consumer against the
 # installed tree twice, with find_package(aclight) and with pkg-config, then runs the programs
-# (docs/building.md "Installing"). Needs every target built first (ctest runs after the build).
+# (docs/install.md). Needs every target built first (ctest runs after the build).
 find_program(ACLIGHT_PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND}

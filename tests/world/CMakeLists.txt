@@ -1,1 +1,7 @@
 aclight_add_test(test_world relight_world_test.cpp)
+if(TARGET aclight_cli)
+  aclight_add_test(test_relight_world_cli relight_world_cli_test.cpp)
+  target_link_libraries(test_relight_world_cli PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_relight_world_cli PRIVATE ACLIGHT_CLI="$<TARGET_FILE:aclight_cli>")
+  add_dependencies(test_relight_world_cli aclight_cli)
+endif()

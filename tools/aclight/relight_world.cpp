@@ -30,6 +30,7 @@ struct Args {
   std::string output;
   std::string model = "retail-terrain";
   unsigned seed = 1;
+  int size = 255;
   int probe_mib = 256;
   bool json = false;
 };
@@ -85,6 +86,8 @@ int run(const Args& args) {
   aclight::WorldSource source;
   source.synthetic = args.synthetic;
   source.seed = args.seed;
+  source.blocks_x = args.size;
+  source.blocks_y = args.size;
   if (!args.synthetic) source.cell_dat = args.positional.front();
   const bool tty = isatty(STDERR_FILENO) && isatty(STDOUT_FILENO) && !args.json;
   ProgressBar bar(tty);
@@ -97,11 +100,12 @@ int run(const Args& args) {
   const unsigned threads =
       args.threads ? args.threads : std::max(1u, std::thread::hardware_concurrency());
 
-  // The probe runs first, with the same thread count, so the bound is this machine, this run.
-  const double bandwidth =
-      aclight::measure_copy_bandwidth(static_cast<std::size_t>(args.probe_mib) << 20, threads);
   auto world = aclight::relight_world(source, *region, *snapshot, options);
   if (!world) return fail(world.error());
+  // The probe runs in the same process with the same thread count, so the bound is this
+  // machine in this run (after the relight, so that bad input fails fast).
+  const double bandwidth =
+      aclight::measure_copy_bandwidth(static_cast<std::size_t>(args.probe_mib) << 20, threads);
   std::uint64_t written = 0;
   if (!args.output.empty()) {
     const auto start = std::chrono::steady_clock::now();
@@ -194,6 +198,8 @@ aclight::cli::CommandRegistrar reg{
                      "write the per-vertex colours (docs/relight-world.md)");
       app.add_option("--model", args->model, "lighting model (default retail-terrain)");
       app.add_option("--seed", args->seed, "synthetic world seed (default 1)");
+      app.add_option("--size", args->size, "synthetic world: N x N blocks (default 255)")
+          ->check(CLI::Range(1, 255));
       app.add_option("--probe-mib", args->probe_mib, "copy probe buffer size in MiB (default 256)")
           ->check(CLI::Range(1, 4096));
       app.add_flag("--json", args->json, "print one JSON object");

@@ -1,0 +1,69 @@
+// `aclight relight-world` as a user runs it: the real program, JSON on stdout, the -o file.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args, bool keep_stderr = false) {
+  CliRun r;
+  const std::string cmd =
+      std::string(ACLIGHT_CLI) + " " + args + (keep_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
+  const fs::path dir = fs::temp_directory_path() / "aclight_relight_world_cli_test";
+  fs::create_directories(dir);
+  const std::string out = (dir / "lighting.bin").string();
+  // stderr kept in the same stream: with --json nothing but the object may appear (no progress).
+  CliRun r = run(
+      "relight-world --synthetic builtin --t 0.5 --size 4 --threads 2 --probe-mib 4 --json -o " +
+          out,
+      true);
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["blocks"], 16);
+  EXPECT_EQ(j["vertices"], 16 * 81);
+  EXPECT_EQ(j["threads"], 2);
+  EXPECT_EQ(j["model"], "retail-terrain");
+  EXPECT_GT(j["bandwidth_bytes_per_second"].get<double>(), 0.0);
+  std::vector<std::string> names;
+  for (const auto& s : j["stages"]) {
+    names.push_back(s["name"]);
+    EXPECT_GE(s["seconds"].get<double>(), 0.0);
+    EXPECT_GT(s["bytes"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"generate", "decode", "geometry", "relight", "write"}));
+  EXPECT_GT(j["total"]["ratio_to_bound"].get<double>(), 0.0);
+  // docs/relight-world.md: 32 + blocks × 328 bytes.
+  EXPECT_EQ(j["output_bytes"], 32 + 16 * 328);
+  EXPECT_EQ(fs::file_size(out), 32u + 16 * 328);
+
+  EXPECT_EQ(run("relight-world builtin --t 0.5").code, 2);  // no CELL.dat and no --synthetic
+  EXPECT_EQ(run("relight-world " + (dir / "missing.dat").string() + " builtin --t 0.5").code, 1);
+  EXPECT_NE(run("relight-world --synthetic builtin").code, 0);  // no moment
+  fs::remove_all(dir);
+}
+
+}  // namespace
