@@ -14,4 +14,6 @@ add_test(NAME package_consumer
     -DSANITIZE=${ACLIGHT_SANITIZE}
     -DEXPECT_GL=$<TARGET_EXISTS:aclight_gl>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Under ASan the GL consumer meets Mesa's process-lifetime allocations, suppressed as in test_gl.
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/gpu/lsan.supp:print_suppressions=0")
