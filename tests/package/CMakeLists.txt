@@ -1,6 +1,6 @@
 # Installs this build into a temporary prefix and builds tests/package/consumer against the
 # installed tree twice, with find_package(aclight) and with pkg-config, then runs the programs
-# (docs/building.md "Installing"). Needs every target built first (ctest runs after the build).
+# (docs/install.md). Needs every target built first (ctest runs after the build).
 find_program(ACLIGHT_PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND}
@@ -14,4 +14,6 @@ add_test(NAME package_consumer
     -DSANITIZE=${ACLIGHT_SANITIZE}
     -DEXPECT_GL=$<TARGET_EXISTS:aclight_gl>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Under ASan the GL consumer meets Mesa's process-lifetime allocations, suppressed as in test_gl.
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/gpu/lsan.supp:print_suppressions=0")
