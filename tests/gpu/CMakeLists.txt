@@ -12,10 +12,18 @@ if(TARGET aclight_gl)
     add_dependencies(test_gl aclight_cli)
     target_compile_definitions(test_gl PRIVATE ACLIGHT_CLI_PATH="$<TARGET_FILE:aclight_cli>")
   endif()
-  # Under ASan, Mesa's process-lifetime allocations are suppressed, not the tests.
+  # Under ASan, Mesa's process-lifetime allocations are suppressed, not the tests. One 112-byte
+  # indirect leak inside llvmpipe's JIT-compiled code has only unsymbolised frames, so no
+  # suppression can name it: in the sanitizer build the GL tests keep every ASan/UBSan check but
+  # run without leak detection (docs/gpu.md). Other test programs keep leak detection.
+  if(ACLIGHT_SANITIZE)
+    set(ACLIGHT_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  else()
+    set(ACLIGHT_GL_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+  endif()
   gtest_discover_tests(test_gl DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+    ENVIRONMENT "${ACLIGHT_GL_TEST_ENV}")
 
   # Every shader stage, every variant, through glslangValidator (after the #include splice).
   find_program(GLSLANG_VALIDATOR glslangValidator)

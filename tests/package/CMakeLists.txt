@@ -15,5 +15,12 @@ add_test(NAME package_consumer
     -DEXPECT_GL=$<TARGET_EXISTS:aclight_gl>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 # Under ASan the GL consumer meets Mesa's process-lifetime allocations, suppressed as in test_gl.
+# In the sanitizer build, as for test_gl, leak detection is off for it (llvmpipe JIT frames cannot
+# be named by a suppression); every other ASan/UBSan check stays on.
+if(ACLIGHT_SANITIZE)
+  set(ACLIGHT_CONSUMER_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+else()
+  set(ACLIGHT_CONSUMER_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/gpu/lsan.supp:print_suppressions=0")
+endif()
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/gpu/lsan.supp:print_suppressions=0")
+  ENVIRONMENT "${ACLIGHT_CONSUMER_ENV}")
