@@ -43,7 +43,11 @@ typedef enum {
   ACLIGHT_MODEL_SEED,
   ACLIGHT_MODEL_LEGACY_TERRAIN,
   ACLIGHT_MODEL_LEGACY_MESH,
-  ACLIGHT_MODEL_LEGACY_SKY
+  ACLIGHT_MODEL_LEGACY_SKY,
+  /* Not models: they make the enum span every int in C and C++ alike, so a value from another
+   * language outside the list above is defined behaviour and is rejected with ACLIGHT_ERROR. */
+  ACLIGHT_MODEL_ENUM_MIN_ = -0x7FFFFFFF - 1,
+  ACLIGHT_MODEL_ENUM_MAX_ = 0x7FFFFFFF
 } aclight_model;
 
 typedef struct aclight_region aclight_region;
@@ -131,7 +135,10 @@ ACLIGHT_API aclight_status aclight_clock_set_environs(aclight_clock* clock, int 
 
 typedef enum {
   ACLIGHT_UBO_LAYOUT_A = 0, /* ambient brightness in cell_ambient.w, light count separate */
-  ACLIGHT_UBO_LAYOUT_B = 1  /* the default: cell_ambient.xyz pre-multiplied, .w = light count */
+  ACLIGHT_UBO_LAYOUT_B = 1, /* the default: cell_ambient.xyz pre-multiplied, .w = light count */
+  /* Not layouts: the enum spans every int (see aclight_model). */
+  ACLIGHT_UBO_LAYOUT_ENUM_MIN_ = -0x7FFFFFFF - 1,
+  ACLIGHT_UBO_LAYOUT_ENUM_MAX_ = 0x7FFFFFFF
 } aclight_ubo_layout;
 
 /* Size in bytes of the uniform block (the std140 size of SceneLightingUbo). */

@@ -138,6 +138,8 @@ static void test_sky_and_light(void) {
   /* count 0 with NULL buffers is fine; a bad model value is an error. */
   CHECK(aclight_light_vertices(&l, ACLIGHT_MODEL_SEED, NULL, 0, NULL) == ACLIGHT_OK);
   CHECK(aclight_light_vertices(&l, (aclight_model)77, normals, 3, rgb) == ACLIGHT_ERROR);
+  CHECK(aclight_light_vertices(&l, (aclight_model)-1, normals, 3, rgb) == ACLIGHT_ERROR);
+  CHECK(sizeof(aclight_model) == sizeof(int));
   CHECK(aclight_light_vertices(&l, ACLIGHT_MODEL_RETAIL_TERRAIN, NULL, 3, rgb) == ACLIGHT_ERROR);
 
   /* Every model runs and stays finite. */
