@@ -19,7 +19,7 @@ if(TARGET aclight_gl)
   if(ACLIGHT_SANITIZE)
     set(ACLIGHT_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   else()
-    set(ACLIGHT_GL_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+    set(ACLIGHT_GL_TEST_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
   endif()
   gtest_discover_tests(test_gl DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600

@@ -20,7 +20,7 @@ add_test(NAME package_consumer
 if(ACLIGHT_SANITIZE)
   set(ACLIGHT_CONSUMER_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 else()
-  set(ACLIGHT_CONSUMER_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/gpu/lsan.supp:print_suppressions=0")
+  set(ACLIGHT_CONSUMER_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
 endif()
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
   ENVIRONMENT "${ACLIGHT_CONSUMER_ENV}")
