@@ -16,6 +16,7 @@ option(ACLIGHT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ACLIGHT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ACLIGHT_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(ACLIGHT_BUILD_TOOLS "Build the aclight command-line program" ON)
+option(ACLIGHT_CLI_UNITY "Compile the CLI's subcommands in unity batches (faster clean builds)" ON)
 set(ACLIGHT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 include(GNUInstallDirs)

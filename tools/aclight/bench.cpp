@@ -23,7 +23,7 @@
 #include "aclight/lighting.hpp"
 #include "command.hpp"
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kLandblocks = 255 * 255;

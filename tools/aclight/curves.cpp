@@ -20,7 +20,7 @@
 #include "sky_json.hpp"
 
 namespace aclight::cli {
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct CurvesArgs {
   std::string region;

@@ -12,7 +12,7 @@
 #include "render_common.hpp"
 
 namespace aclight::cli {
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct DemoTime {
   const char* name;

@@ -8,7 +8,7 @@
 #include "aclight/image_diff.hpp"
 #include "command.hpp"
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct DiffArgs {
   std::string a, b;

@@ -12,7 +12,7 @@
 #include "command.hpp"
 #include "dat_args.hpp"
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct Args {
   std::string region;

@@ -20,7 +20,7 @@
 #include "command.hpp"
 #include "moment.hpp"
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct Args {
   std::vector<std::string> positional;

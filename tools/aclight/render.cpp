@@ -10,7 +10,7 @@
 #include "render_common.hpp"
 
 namespace aclight::cli {
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct RenderArgs {
   std::string region;

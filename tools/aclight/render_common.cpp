@@ -3,6 +3,8 @@
 
 #include "render_common.hpp"
 
+#include "command.hpp"
+
 #include <cstdlib>
 
 #if __has_include("aclight/dat.hpp")
@@ -23,7 +25,7 @@ void add_terrain_options(CLI::App& app, TerrainArgs& args) {
                  "landblocks per side (default 4 for builtin, 2 for a dat)");
 }
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
   TerrainArea area = builtin_terrain_area();

@@ -12,7 +12,7 @@
 #include "sky_json.hpp"
 
 namespace aclight::cli {
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct SkyArgs {
   std::string region;

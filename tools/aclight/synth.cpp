@@ -10,7 +10,7 @@
 #include "aclight/synthetic.hpp"
 #include "command.hpp"
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct Args {
   std::string kind, out;

@@ -11,7 +11,7 @@
 #include "sky_json.hpp"
 
 namespace aclight::cli {
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 
 struct TimeArgs {
   std::string region;

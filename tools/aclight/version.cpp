@@ -3,7 +3,7 @@
 
 #include "command.hpp"
 
-namespace {
+inline namespace ACLIGHT_FILE_LOCAL {
 aclight::cli::CommandRegistrar reg{"version", "print the aclight version", [](CLI::App&) {
   return aclight::cli::Runner{[] {
     std::cout << "aclight " << ACLIGHT_VERSION_STRING << "\n";
