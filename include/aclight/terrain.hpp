@@ -83,6 +83,11 @@ struct TerrainBlock {
 TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
                                  int poly_size = 1,
                                  BlockDirection trans_dir = BlockDirection::kInViewerBlock);
+// The same into `out`, reusing its storage: a loop over many blocks allocates nothing after the
+// first (every field of `out` is overwritten).
+void build_terrain_block(TerrainBlock& out, const Landblock& block,
+                         std::span<const float, 256> height_table, int poly_size = 1,
+                         BlockDirection trans_dir = BlockDirection::kInViewerBlock);
 
 // Recomputes planes and vertex normals from the current positions (AdjPlanes + the normal
 // pass of calc_lighting); build_terrain_block calls it.

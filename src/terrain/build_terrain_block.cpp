@@ -6,10 +6,10 @@
 
 namespace aclight {
 
-TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
-                                 int poly_size, BlockDirection trans_dir) {
+void build_terrain_block(TerrainBlock& out, const Landblock& block,
+                         std::span<const float, 256> height_table, int poly_size,
+                         BlockDirection trans_dir) {
   assert(poly_size == 1 || poly_size == 2 || poly_size == 4 || poly_size == 8);
-  TerrainBlock out;
   out.block_id = block.id;
   out.poly_size = poly_size;
   out.side_cell_count = 8 / poly_size;
@@ -22,6 +22,12 @@ TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 
   }
   detail::construct_polygons(out);
   compute_planes_and_normals(out);
+}
+
+TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
+                                 int poly_size, BlockDirection trans_dir) {
+  TerrainBlock out;
+  build_terrain_block(out, block, height_table, poly_size, trans_dir);
   return out;
 }
 

@@ -14,8 +14,11 @@ void compute_planes_and_normals(TerrainBlock& block) {
         make_plane(block.positions[t[0]], block.positions[t[1]], block.positions[t[2]]);
   }
   // Step 1: unweighted float sums of the plane normals of this block's own polygons, in
-  // polygon order, each add rounded to float. Edge vertices see one side only (§4.9 1.3).
-  std::vector<Vec3> acc(block.positions.size());
+  // polygon order, each add rounded to float. Edge vertices see one side only (§4.9 1.3). The
+  // sums are made in vertex_normals itself (no scratch allocation per block), then normalised
+  // in place.
+  std::vector<Vec3>& acc = block.vertex_normals;
+  acc.assign(block.positions.size(), Vec3{});
   for (std::size_t p = 0; p < block.triangles.size(); ++p) {
     const Vec3 n = block.planes[p].n;
     for (std::uint16_t v : block.triangles[p]) {
@@ -26,18 +29,16 @@ void compute_planes_and_normals(TerrainBlock& block) {
   }
   // Step 2: length in double summed x, y, z; below float 0.0002 the normal is +Z; otherwise
   // each component is float((1.0/len)·component) with the inverse in double.
-  block.vertex_normals.resize(acc.size());
-  for (std::size_t v = 0; v < acc.size(); ++v) {
-    const Vec3 a = acc[v];
+  for (Vec3& a : acc) {
     const double len = std::sqrt(static_cast<double>(a.x) * a.x + static_cast<double>(a.y) * a.y +
                                  static_cast<double>(a.z) * a.z);
     if (len < static_cast<double>(0.0002f)) {
-      block.vertex_normals[v] = Vec3{0.0f, 0.0f, 1.0f};
+      a = Vec3{0.0f, 0.0f, 1.0f};
       continue;
     }
     const double inv = 1.0 / len;
-    block.vertex_normals[v] = Vec3{static_cast<float>(inv * a.x), static_cast<float>(inv * a.y),
-                                   static_cast<float>(inv * a.z)};
+    a = Vec3{static_cast<float>(inv * a.x), static_cast<float>(inv * a.y),
+             static_cast<float>(inv * a.z)};
   }
 }
 

@@ -132,6 +132,39 @@ TEST(TerrainTests, Ridge) {
   expect_bits(t.vertex_normals[t.vertex_index(0, 0)], 0xBF23E320u, 0x00000000u, 0x3F44AA26u);
 }
 
+TEST(TerrainTests, ReusedStorageBuildsTheSameBlock) {
+  // build_terrain_block(out, ...) overwrites every field: a full-resolution ridge built into the
+  // storage of a coarse block with TransAdjust, and that into the ridge's, match fresh builds.
+  const auto table = table_2i();
+  const Landblock ridge =
+      make_block(0xA9, 0xB4, [](int x, int) { return 10 * (4 - (x > 4 ? x - 4 : 4 - x)); });
+  const Landblock bowl = make_block(0x12, 0x34, [](int x, int y) { return (x - 4) * (x - 4) + y; });
+  auto same = [](const TerrainBlock& a, const TerrainBlock& b) {
+    EXPECT_EQ(a.block_id, b.block_id);
+    EXPECT_EQ(a.poly_size, b.poly_size);
+    EXPECT_EQ(a.side_vertex_count, b.side_vertex_count);
+    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_EQ(a.terrain_type, b.terrain_type);
+    EXPECT_EQ(a.sw_to_ne_cut, b.sw_to_ne_cut);
+    EXPECT_EQ(a.triangles, b.triangles);
+    ASSERT_EQ(a.planes.size(), b.planes.size());
+    for (std::size_t p = 0; p < a.planes.size(); ++p) {
+      EXPECT_EQ(a.planes[p].n, b.planes[p].n);
+      EXPECT_EQ(bits(a.planes[p].d), bits(b.planes[p].d));
+    }
+    EXPECT_EQ(a.vertex_normals, b.vertex_normals);
+  };
+  TerrainBlock reused;
+  build_terrain_block(reused, ridge, table);
+  same(reused, build_terrain_block(ridge, table));
+  build_terrain_block(reused, bowl, table, 2, BlockDirection::kNorth);
+  same(reused, build_terrain_block(bowl, table, 2, BlockDirection::kNorth));
+  build_terrain_block(reused, ridge, table);
+  same(reused, build_terrain_block(ridge, table));
+  expect_bits(reused.vertex_normals[reused.vertex_index(3, 4)], 0xBF23E320u, 0x00000000u,
+              0x3F44AA26u);
+}
+
 TEST(TerrainTests, BlockEdgesSeeOnlyTheirOwnSide) {
   // Block (0x20, 0x30) is flat at index 50; its east neighbour (0x21, 0x30) rises eastward with
   // index 50 + 5x (slope 10/24). The shared edge has the same positions in world space, but the
