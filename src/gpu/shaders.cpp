@@ -150,6 +150,16 @@ namespace gl_detail {
 
 namespace {
 
+// The info log of a shader or a program (glGetShaderiv/glGetShaderInfoLog or the Program pair).
+template <class GetIv, class GetLog>
+std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
+  GLint len = 0;
+  get_iv(object, GL_INFO_LOG_LENGTH, &len);
+  std::string log(static_cast<std::size_t>(len > 0 ? len : 1), '\0');
+  get_log(object, len, nullptr, log.data());
+  return log;
+}
+
 Result<GLuint> compile(GLenum stage, const std::string& source, const std::string& name) {
   GLuint s = glCreateShader(stage);
   const char* text = source.c_str();
@@ -158,10 +168,7 @@ Result<GLuint> compile(GLenum stage, const std::string& source, const std::strin
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint len = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<std::size_t>(len > 0 ? len : 1), '\0');
-    glGetShaderInfoLog(s, len, nullptr, log.data());
+    const std::string log = info_log(s, glGetShaderiv, glGetShaderInfoLog);
     glDeleteShader(s);
     return Error{ErrorCode::kGl, "compiling " + name + ": " + log};
   }
@@ -197,10 +204,7 @@ Result<GLuint> build_program(ProgramKind kind, const ShaderVariant& variant,
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint len = 0;
-    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<std::size_t>(len > 0 ? len : 1), '\0');
-    glGetProgramInfoLog(p, len, nullptr, log.data());
+    const std::string log = info_log(p, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(p);
     return Error{ErrorCode::kGl, "linking " + base + ": " + log};
   }

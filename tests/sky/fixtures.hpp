@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,17 @@ inline Region region_with(std::vector<DayGroup> groups, double tick = 3.0,
   sky.day_groups = std::move(groups);
   r.sky = std::move(sky);
   return r;
+}
+
+// A region of copies of the Sunny group, one per name (for the day-group choice tests).
+inline Region sunny_groups_named(std::initializer_list<const char*> names) {
+  std::vector<DayGroup> groups;
+  for (const char* name : names) {
+    DayGroup g = sunny_group();
+    g.name = name;
+    groups.push_back(g);
+  }
+  return region_with(groups);
 }
 
 // Bit pattern of a float, for exact comparisons against python-computed values.

@@ -13,15 +13,7 @@ using test::bits;
 using test::region_with;
 using test::sunny_group;
 
-Region four_groups() {
-  std::vector<DayGroup> groups;
-  for (const char* name : {"A", "B", "C", "D"}) {
-    DayGroup g = sunny_group();
-    g.name = name;
-    groups.push_back(g);
-  }
-  return region_with(groups);
-}
+Region four_groups() { return test::sunny_groups_named({"A", "B", "C", "D"}); }
 
 TEST(SkyStateProvider, SunnyNoonByDayFraction) {
   Moment m;
