@@ -32,6 +32,10 @@ using WorldProgress =
 
 struct RelightWorldOptions {
   unsigned threads = 0;  // 0: every hardware thread
+  // Relight passes after the first, over the same normals into the same colours, each timed
+  // (WorldLighting::relight_passes): a client relights on every light tick, so the median of
+  // these is the steady cost of one tick, the figure the lighting benchmark predicts.
+  int extra_relight_passes = 0;
   LightingModel model = LightingModel::preset(LightingModelKind::kRetailTerrain);
   WorldProgress progress;  // may be empty
 };
@@ -47,7 +51,8 @@ inline constexpr int kWorldVerticesPerBlock = kLandblockVertices;  // 81, poly s
 struct WorldLighting {
   std::vector<std::uint32_t> block_ids;  // ascending, 0xXXYYFFFF
   std::vector<Rgba8> colors;             // 81 per block, vertex v = 9·x + y, in block_ids order
-  std::vector<WorldStage> stages;
+  std::vector<WorldStage> stages;  // "relight" is the first pass, right after geometry
+  std::vector<double> relight_passes;  // seconds of every relight pass, the first included
   float t = 0.0f;
   int day_group = 0;
   LightingModelKind model = LightingModelKind::kRetailTerrain;

@@ -149,8 +149,9 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
   world_detail::parallel_chunks(
       n, threads, kChunk,
       [&](std::size_t b, std::size_t e) {
+        TerrainBlock tb;  // reused: after the first block the chunk allocates nothing
         for (std::size_t i = b; i < e; ++i) {
-          const TerrainBlock tb = build_terrain_block(landblocks[i], heights, 1);
+          build_terrain_block(tb, landblocks[i], heights, 1);
           std::copy(tb.vertex_normals.begin(), tb.vertex_normals.end(),
                     normals.begin() + static_cast<std::ptrdiff_t>(i * kWorldVerticesPerBlock));
         }
@@ -164,11 +165,14 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
   // ---- relight ----
   world.colors.resize(n * kWorldVerticesPerBlock);
   if (options.progress) options.progress("relight", 0, n);
-  start = Clock::now();
-  const FrameLighting frame = make_frame_lighting(snapshot.lighting(), options.model);
-  light_vertices(frame, std::span<const Vec3>{normals}, std::span<Rgba8>{world.colors},
-                 BatchOptions{threads});
-  world.stages.push_back({"relight", seconds_since(start),
+  for (int pass = 0; pass <= std::max(0, options.extra_relight_passes); ++pass) {
+    start = Clock::now();
+    const FrameLighting frame = make_frame_lighting(snapshot.lighting(), options.model);
+    light_vertices(frame, std::span<const Vec3>{normals}, std::span<Rgba8>{world.colors},
+                   BatchOptions{threads});
+    world.relight_passes.push_back(seconds_since(start));
+  }
+  world.stages.push_back({"relight", world.relight_passes.front(),
                           n * kWorldVerticesPerBlock * (sizeof(Vec3) + sizeof(Rgba8))});
   if (options.progress) options.progress("relight", n, n);
   return world;

@@ -126,8 +126,12 @@ TEST_F(RelightWorldTest, SyntheticWorldMatchesPerBlockGeometryAndThreadCountsAgr
   ASSERT_TRUE(a.ok()) << a.error().message;
   RelightWorldOptions many;
   many.threads = 3;
+  many.extra_relight_passes = 3;  // the same colours again, each pass timed
   auto b = relight_world(src, region_, noon_, many);
   ASSERT_TRUE(b.ok());
+  EXPECT_EQ(a->relight_passes.size(), 1u);
+  ASSERT_EQ(b->relight_passes.size(), 4u);
+  EXPECT_EQ(b->stages.back().seconds, b->relight_passes.front());
   EXPECT_EQ(a->block_ids, b->block_ids);
   EXPECT_EQ(a->colors, b->colors);
   EXPECT_EQ(a->stages[0].name, "generate");

@@ -32,8 +32,15 @@ struct Args {
   unsigned seed = 1;
   int size = 255;
   int probe_mib = 256;
+  int repeats = 5;
   bool json = false;
 };
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 // One line redrawn in place on stderr: stage, count, rate, ETA.
 class ProgressBar {
@@ -94,6 +101,7 @@ int run(const Args& args) {
   aclight::RelightWorldOptions options;
   options.threads = args.threads;
   options.model = *model;
+  options.extra_relight_passes = args.repeats;
   options.progress = [&bar](std::string_view s, std::size_t d, std::size_t t) {
     bar.update(s, d, t);
   };
@@ -126,10 +134,13 @@ int run(const Args& args) {
     total_bytes += st.bytes;
   }
   auto bound = [&](std::uint64_t bytes) { return static_cast<double>(bytes) / bandwidth; };
-  double relight_s = 0.0;
-  for (const auto& st : world->stages) {
-    if (st.name == "relight") relight_s = st.seconds;
-  }
+  // One light tick: the median of the passes after the first (the first alone with --repeats 0).
+  const std::vector<double>& passes = world->relight_passes;
+  const double tick_s = passes.size() > 1
+                            ? median(std::vector<double>(passes.begin() + 1, passes.end()))
+                            : passes.front();
+  const std::uint64_t tick_bytes =
+      vertices * (sizeof(aclight::Vec3) + sizeof(aclight::Rgba8));
 
   if (args.json) {
     nlohmann::json j;
@@ -156,7 +167,13 @@ int run(const Args& args) {
                   {"bytes", total_bytes},
                   {"bound_seconds", bound(total_bytes)},
                   {"ratio_to_bound", total_s / bound(total_bytes)}};
-    j["relight_vertices_per_second"] = relight_s > 0 ? vertices / relight_s : 0.0;
+    j["relight_passes"] = passes;
+    j["relight_tick"] = {{"repeats", passes.size() - 1},
+                         {"median_seconds", tick_s},
+                         {"bytes", tick_bytes},
+                         {"bound_seconds", bound(tick_bytes)},
+                         {"ratio_to_bound", tick_s / bound(tick_bytes)}};
+    j["relight_vertices_per_second"] = tick_s > 0 ? vertices / tick_s : 0.0;
     j["output"] = args.output.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.output);
     j["output_bytes"] = written;
     std::cout << j.dump(2) << "\n";
@@ -175,7 +192,10 @@ int run(const Args& args) {
   }
   std::printf("%-9s %10.4f %10.1f %10.4f %8.2f\n", "total", total_s, total_bytes / 1e6,
               bound(total_bytes), total_s / bound(total_bytes));
-  if (relight_s > 0) std::printf("relight: %.1f M vertices/s\n", vertices / relight_s / 1e6);
+  std::printf("relight tick (median of %zu passes after the first): %.4f s, %.2f x bound, %.1f M "
+              "vertices/s\n",
+              passes.size() - 1, tick_s, tick_s / bound(tick_bytes),
+              tick_s > 0 ? vertices / tick_s / 1e6 : 0.0);
   if (!args.output.empty())
     std::printf("wrote %s (%llu bytes)\n", args.output.c_str(),
                 static_cast<unsigned long long>(written));
@@ -202,6 +222,9 @@ aclight::cli::CommandRegistrar reg{
           ->check(CLI::Range(1, 255));
       app.add_option("--probe-mib", args->probe_mib, "copy probe buffer size in MiB (default 256)")
           ->check(CLI::Range(1, 4096));
+      app.add_option("--repeats", args->repeats,
+                     "relight passes after the first, timed as light ticks (default 5)")
+          ->check(CLI::Range(0, 1000));
       app.add_flag("--json", args->json, "print one JSON object");
       return aclight::cli::Runner{[args] { return run(*args); }};
     }};
