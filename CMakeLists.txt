@@ -64,6 +64,15 @@ if(ACLIGHT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # In the sanitizer build the test programs' own code (assertions and fixtures around library
+  # calls) compiles at -O0: gtest-heavy files were most of that build's time. Every sanitizer
+  # check stays on, and the library under test keeps the build's optimisation.
+  function(aclight_sanitized_test_code name)
+    if(ACLIGHT_SANITIZE)
+      target_compile_options(${name} PRIVATE -O0)
+    endif()
+  endfunction()
+
   # aclight_add_test(NAME src...): one GoogleTest executable per area, cases registered in CTest.
   function(aclight_add_test name)
     add_executable(${name} ${ARGN})
@@ -71,6 +80,7 @@ if(ACLIGHT_BUILD_TESTS)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    aclight_sanitized_test_code(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endfunction()
   file(GLOB ACLIGHT_TEST_AREAS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)
