@@ -51,8 +51,8 @@ inline constexpr int kWorldVerticesPerBlock = kLandblockVertices;  // 81, poly s
 struct WorldLighting {
   std::vector<std::uint32_t> block_ids;  // ascending, 0xXXYYFFFF
   std::vector<Rgba8> colors;             // 81 per block, vertex v = 9·x + y, in block_ids order
-  std::vector<WorldStage> stages;  // "relight" is the first pass, right after geometry
-  std::vector<double> relight_passes;  // seconds of every relight pass, the first included
+  std::vector<WorldStage> stages;        // "relight" is the first pass, right after geometry
+  std::vector<double> relight_passes;    // seconds of every relight pass, the first included
   float t = 0.0f;
   int day_group = 0;
   LightingModelKind model = LightingModelKind::kRetailTerrain;

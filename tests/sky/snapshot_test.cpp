@@ -13,7 +13,9 @@ using test::bits;
 using test::region_with;
 using test::sunny_group;
 
-Region four_groups() { return test::sunny_groups_named({"A", "B", "C", "D"}); }
+Region four_groups() {
+  return test::sunny_groups_named({"A", "B", "C", "D"});
+}
 
 TEST(SkyStateProvider, SunnyNoonByDayFraction) {
   Moment m;

@@ -14,7 +14,9 @@ namespace {
 using test::region_with;
 using test::sunny_group;
 
-Region four_groups() { return test::sunny_groups_named({"0", "1", "2", "3"}); }
+Region four_groups() {
+  return test::sunny_groups_named({"0", "1", "2", "3"});
+}
 
 TEST(WeatherSystem, GroupChangesOnlyAtDayRollover) {
   // python3: ''.join(str((((1782775218*(d + 360*11) - 1967253934) % 2**32)*4) >> 32)

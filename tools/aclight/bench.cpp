@@ -306,4 +306,4 @@ aclight::cli::CommandRegistrar reg{
       return aclight::cli::Runner{[=] { return run_bench(*json, *repeats, *threads); }};
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL

@@ -404,5 +404,5 @@ CommandRegistrar reg{
       return [args] { return run_curves(*args); };
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 }  // namespace aclight::cli

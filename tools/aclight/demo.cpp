@@ -173,7 +173,7 @@ CommandRegistrar reg{"demo",
                        return [out] { return run_demo(*out); };
                      }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 }  // namespace aclight::cli
 
 #endif  // ACLIGHT_HAVE_GL

@@ -68,4 +68,4 @@ aclight::cli::CommandRegistrar reg{
       return aclight::cli::Runner{[args] { return run_diff(*args); }};
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL

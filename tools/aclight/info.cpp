@@ -82,4 +82,4 @@ aclight::cli::CommandRegistrar reg{"info", "dat container header, record counts,
                                      return aclight::cli::Runner{[a] { return run(*a); }};
                                    }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL

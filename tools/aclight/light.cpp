@@ -89,5 +89,5 @@ CommandRegistrar reg{
       return [args] { return run_light(*args); };
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 }  // namespace aclight::cli

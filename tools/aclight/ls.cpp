@@ -53,4 +53,4 @@ aclight::cli::CommandRegistrar reg{"ls", "list the records of a dat", [](CLI::Ap
                                      return aclight::cli::Runner{[a] { return run(*a); }};
                                    }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL

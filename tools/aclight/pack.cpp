@@ -60,4 +60,4 @@ aclight::cli::CommandRegistrar reg{
       return aclight::cli::Runner{[a] { return run(*a); }};
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL

@@ -139,8 +139,7 @@ int run(const Args& args) {
   const double tick_s = passes.size() > 1
                             ? median(std::vector<double>(passes.begin() + 1, passes.end()))
                             : passes.front();
-  const std::uint64_t tick_bytes =
-      vertices * (sizeof(aclight::Vec3) + sizeof(aclight::Rgba8));
+  const std::uint64_t tick_bytes = vertices * (sizeof(aclight::Vec3) + sizeof(aclight::Rgba8));
 
   if (args.json) {
     nlohmann::json j;
@@ -192,10 +191,11 @@ int run(const Args& args) {
   }
   std::printf("%-9s %10.4f %10.1f %10.4f %8.2f\n", "total", total_s, total_bytes / 1e6,
               bound(total_bytes), total_s / bound(total_bytes));
-  std::printf("relight tick (median of %zu passes after the first): %.4f s, %.2f x bound, %.1f M "
-              "vertices/s\n",
-              passes.size() - 1, tick_s, tick_s / bound(tick_bytes),
-              tick_s > 0 ? vertices / tick_s / 1e6 : 0.0);
+  std::printf(
+      "relight tick (median of %zu passes after the first): %.4f s, %.2f x bound, %.1f M "
+      "vertices/s\n",
+      passes.size() - 1, tick_s, tick_s / bound(tick_bytes),
+      tick_s > 0 ? vertices / tick_s / 1e6 : 0.0);
   if (!args.output.empty())
     std::printf("wrote %s (%llu bytes)\n", args.output.c_str(),
                 static_cast<unsigned long long>(written));
@@ -229,4 +229,4 @@ aclight::cli::CommandRegistrar reg{
       return aclight::cli::Runner{[args] { return run(*args); }};
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL

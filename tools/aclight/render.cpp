@@ -96,7 +96,7 @@ CommandRegistrar reg{
       return [a] { return run(*a); };
     }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 }  // namespace aclight::cli
 
 #endif  // ACLIGHT_HAVE_GL

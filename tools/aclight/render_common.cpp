@@ -3,9 +3,9 @@
 
 #include "render_common.hpp"
 
-#include "command.hpp"
-
 #include <cstdlib>
+
+#include "command.hpp"
 
 #if __has_include("aclight/dat.hpp")
 #include "aclight/dat.hpp"
@@ -43,7 +43,7 @@ Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
   return area;
 }
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 
 Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args) {
   if (args.terrain == "builtin" || args.terrain == "flat") {

@@ -78,5 +78,5 @@ CommandRegistrar reg{"sky", "the atmosphere snapshot at a moment (lighting, fog,
                        return [args] { return run_sky(*args); };
                      }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 }  // namespace aclight::cli

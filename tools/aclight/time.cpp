@@ -80,5 +80,5 @@ CommandRegistrar reg{"time", "calendar at a server time: year, day, season, hour
                        return [args] { return run_time(*args); };
                      }};
 
-}  // namespace
+}  // namespace ACLIGHT_FILE_LOCAL
 }  // namespace aclight::cli
