@@ -22,6 +22,7 @@
 
 #include "aclight/lighting.hpp"
 #include "command.hpp"
+#include "median.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -33,11 +34,7 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using aclight::cli::median;
 
 // 64-byte aligned, zero-filled (so every page is touched before timing) buffer.
 template <class T>

@@ -23,9 +23,9 @@
 // ACLIGHT_FILE_LOCAL`: the anonymous namespace, or in the unity build (tools/aclight/
 // CMakeLists.txt) a namespace unique to the file, so that several files can share one
 // translation unit (inline, so the file's later code sees the names as it would an anonymous
-// namespace's). CLI11 is header-only and emits
-// its code into every file that includes it; compiling the subcommands in a few batches instead
-// of one by one saves most of the CLI's build time.
+// namespace's). CLI11 is header-only and emits its code into every file that includes it;
+// compiling the subcommands in a few batches instead of one by one saves most of the CLI's
+// build time.
 #ifdef ACLIGHT_UNITY_ID
 #define ACLIGHT_FILE_LOCAL ACLIGHT_UNITY_ID
 #else

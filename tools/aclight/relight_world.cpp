@@ -18,6 +18,7 @@
 #include "aclight/sky.hpp"
 #include "aclight/world.hpp"
 #include "command.hpp"
+#include "median.hpp"
 #include "moment.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
@@ -36,11 +37,7 @@ struct Args {
   bool json = false;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using aclight::cli::median;
 
 // One line redrawn in place on stderr: stage, count, rate, ETA.
 class ProgressBar {
@@ -139,7 +136,10 @@ int run(const Args& args) {
   const double tick_s = passes.size() > 1
                             ? median(std::vector<double>(passes.begin() + 1, passes.end()))
                             : passes.front();
-  const std::uint64_t tick_bytes = vertices * (sizeof(aclight::Vec3) + sizeof(aclight::Rgba8));
+  std::uint64_t tick_bytes = 0;  // a tick moves what the relight stage does
+  for (const auto& st : world->stages) {
+    if (st.name == "relight") tick_bytes = st.bytes;
+  }
 
   if (args.json) {
     nlohmann::json j;
