@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -37,7 +38,8 @@ TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
   const std::string out = (dir / "lighting.bin").string();
   // stderr kept in the same stream: with --json nothing but the object may appear (no progress).
   CliRun r = run(
-      "relight-world --synthetic builtin --t 0.5 --size 4 --threads 2 --probe-mib 4 --json -o " +
+      "relight-world --synthetic builtin --t 0.5 --size 4 --threads 2 --probe-mib 4 --repeats 3 "
+      "--json -o " +
           out,
       true);
   ASSERT_EQ(r.code, 0) << r.out;
@@ -56,6 +58,16 @@ TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
   EXPECT_EQ(names,
             (std::vector<std::string>{"generate", "decode", "geometry", "relight", "write"}));
   EXPECT_GT(j["total"]["ratio_to_bound"].get<double>(), 0.0);
+  // The first relight pass and 3 more; the tick is the median of those 3, with the relight
+  // stage's bytes: 16·81 vertices × (12 + 4).
+  ASSERT_EQ(j["relight_passes"].size(), 4u);
+  EXPECT_EQ(j["stages"][3]["seconds"], j["relight_passes"][0]);
+  EXPECT_EQ(j["relight_tick"]["repeats"], 3);
+  EXPECT_EQ(j["relight_tick"]["bytes"], 16 * 81 * 16);
+  std::vector<double> ticks{j["relight_passes"][1], j["relight_passes"][2], j["relight_passes"][3]};
+  std::sort(ticks.begin(), ticks.end());
+  EXPECT_EQ(j["relight_tick"]["median_seconds"].get<double>(), ticks[1]);
+  EXPECT_EQ(run("relight-world --synthetic builtin --t 0.5 --repeats 1001").code, 2);
   // docs/relight-world.md: 32 + blocks × 328 bytes.
   EXPECT_EQ(j["output_bytes"], 32 + 16 * 328);
   EXPECT_EQ(fs::file_size(out), 32u + 16 * 328);
