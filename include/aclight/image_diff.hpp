@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,9 @@ struct RgbaImage {
 // Reads any PNG (grey, palette, 16-bit, with or without alpha) as 8-bit RGBA. Errors name the
 // file and what libpng reported.
 Result<RgbaImage> read_png_rgba(const std::string& path);
+// The same from PNG bytes in memory; `name` stands for the source in error messages.
+Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes,
+                                  const std::string& name = "PNG data");
 // Writes an 8-bit RGBA PNG through a temporary file renamed into place (DESIGN.md "Errors").
 Status write_png_rgba(const std::string& path, const RgbaImage& image);
 

@@ -16,22 +16,15 @@ namespace {
 // Larger images are refused before allocating (DESIGN.md "Errors": sizes checked first).
 constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
 
-}  // namespace
-
-Result<RgbaImage> read_png_rgba(const std::string& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) {
-    std::string why = image.message;
-    png_image_free(&image);
-    return Error{ErrorCode::kIo, path + ": not a readable PNG: " + why};
-  }
+// After a successful png_image_begin_read_*: checks the size before allocating, then decodes
+// to 8-bit RGBA. Frees the image in every case.
+Result<RgbaImage> finish_read(png_image& image, const std::string& name) {
   const std::uint64_t pixels = std::uint64_t{image.width} * image.height;
   if (image.width == 0 || image.height == 0 || pixels > kMaxPixels ||
       image.width > static_cast<png_uint_32>(std::numeric_limits<int>::max()) ||
       image.height > static_cast<png_uint_32>(std::numeric_limits<int>::max())) {
     png_image_free(&image);
-    return Error{ErrorCode::kBadValue, path + ": PNG size " + std::to_string(image.width) + "x" +
+    return Error{ErrorCode::kBadValue, name + ": PNG size " + std::to_string(image.width) + "x" +
                                            std::to_string(image.height) + " is out of range"};
   }
   image.format = PNG_FORMAT_RGBA;
@@ -42,10 +35,34 @@ Result<RgbaImage> read_png_rgba(const std::string& path) {
   if (!png_image_finish_read(&image, nullptr, out.rgba.data(), 0, nullptr)) {
     std::string why = image.message;
     png_image_free(&image);
-    return Error{ErrorCode::kIo, path + ": PNG decode failed: " + why};
+    return Error{ErrorCode::kIo, name + ": PNG decode failed: " + why};
   }
   png_image_free(&image);
   return out;
+}
+
+}  // namespace
+
+Result<RgbaImage> read_png_rgba(const std::string& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    std::string why = image.message;
+    png_image_free(&image);
+    return Error{ErrorCode::kIo, path + ": not a readable PNG: " + why};
+  }
+  return finish_read(image, path);
+}
+
+Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes, const std::string& name) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (bytes.empty() || !png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
+    std::string why = bytes.empty() ? "no bytes" : image.message;
+    png_image_free(&image);
+    return Error{ErrorCode::kIo, name + ": not a readable PNG: " + why};
+  }
+  return finish_read(image, name);
 }
 
 Status write_png_rgba(const std::string& path, const RgbaImage& img) {

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace aclight {
 namespace {
@@ -90,6 +93,28 @@ TEST_F(ImageDiffTest, BadFilesAreErrorsNamingThePath) {
   auto cut = read_png_rgba(path("cut.png"));
   ASSERT_FALSE(cut.ok());
   EXPECT_NE(cut.error().message.find("cut.png"), std::string::npos);
+}
+
+TEST_F(ImageDiffTest, PngBytesInMemory) {
+  // fuzz/corpus/fuzz_png/palette_2x2.png, built byte by byte: a 2x2 palette PNG with palette
+  // (255,0,0), (0,0,255), tRNS alphas 255 and 64, rows [0 1] [1 0].
+  std::ifstream in(std::string(ACLIGHT_SOURCE_DIR) + "/fuzz/corpus/fuzz_png/palette_2x2.png",
+                   std::ios::binary);
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_EQ(bytes.size(), 101u);
+  auto img = decode_png_rgba(bytes, "palette");
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  EXPECT_EQ(img->width, 2);
+  EXPECT_EQ(img->height, 2);
+  EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 64,  //
+                                                  0, 0, 255, 64, 255, 0, 0, 255}));
+  // Cut short, or no bytes at all: errors naming the source.
+  auto cut = decode_png_rgba(std::span(bytes).first(60), "cut palette");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.error().message.rfind("cut palette: ", 0), 0u) << cut.error().message;
+  auto none = decode_png_rgba({}, "nothing");
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().message, "nothing: not a readable PNG: no bytes");
 }
 
 TEST_F(ImageDiffTest, DifferentSizesAreAnError) {
