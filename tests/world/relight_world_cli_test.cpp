@@ -1,9 +1,12 @@
 // `aclight relight-world` as a user runs it: the real program, JSON on stdout, the -o file.
 #include <gtest/gtest.h>
+#include <pty.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -30,6 +33,64 @@ CliRun run(const std::string& args, bool keep_stderr = false) {
   const int st = pclose(p);
   r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
+}
+
+// Runs the CLI with stdin, stdout and stderr on a new pseudo-terminal (as a user at a shell) and
+// returns everything it wrote there.
+CliRun run_on_terminal(const std::string& args) {
+  CliRun r;
+  int master = -1;
+  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
+  if (pid < 0) return r;
+  if (pid == 0) {
+    const std::string cmd = std::string(ACLIGHT_CLI) + " " + args;
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::array<char, 4096> buf{};
+  for (;;) {
+    const ssize_t n = read(master, buf.data(), buf.size());
+    if (n > 0) {
+      r.out.append(buf.data(), static_cast<std::size_t>(n));
+    } else if (n < 0 && errno == EINTR) {
+      continue;
+    } else {
+      break;  // EIO once the program has closed the terminal
+    }
+  }
+  close(master);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+TEST(RelightWorldCliTest, ProgressBarOnATerminalOnly) {
+  // On a terminal each stage draws a bar redrawn in place (carriage return + erase line) with
+  // count, rate and ETA, ending on the full count; issue 6, docs/relight-world.md "Progress".
+  const CliRun tty = run_on_terminal(
+      "relight-world --synthetic builtin --t 0.5 --size 12 --threads 2 "
+      "--probe-mib 4 --repeats 0");
+  ASSERT_EQ(tty.code, 0) << tty.out;
+  EXPECT_NE(tty.out.find("\r\x1b[K"), std::string::npos) << tty.out;
+  for (const char* stage : {"generate", "decode", "geometry", "relight"}) {
+    EXPECT_NE(tty.out.find(std::string("\x1b[K") + stage), std::string::npos) << stage;
+  }
+  EXPECT_NE(tty.out.find("144/144 blocks"), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find("blocks/s"), std::string::npos);
+  EXPECT_NE(tty.out.find("ETA"), std::string::npos);
+  // With --json, even on a terminal, only the JSON object is written.
+  const CliRun json = run_on_terminal(
+      "relight-world --synthetic builtin --t 0.5 --size 12 --probe-mib 4 --repeats 0 --json");
+  ASSERT_EQ(json.code, 0) << json.out;
+  EXPECT_EQ(json.out.find("\x1b[K"), std::string::npos) << json.out;
+  EXPECT_EQ(nlohmann::json::parse(json.out)["blocks"], 144);
+  // Not a terminal (a pipe): no bar either.
+  const CliRun piped =
+      run("relight-world --synthetic builtin --t 0.5 --size 12 --probe-mib 4", true);
+  ASSERT_EQ(piped.code, 0);
+  EXPECT_EQ(piped.out.find("\x1b[K"), std::string::npos) << piped.out;
+  EXPECT_NE(piped.out.find("relight tick"), std::string::npos) << piped.out;
 }
 
 TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
