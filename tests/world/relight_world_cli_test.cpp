@@ -35,13 +35,18 @@ CliRun run(const std::string& args, bool keep_stderr = false) {
   return r;
 }
 
+constexpr int kNoTerminal = -2;  // run_on_terminal: the system has no pseudo-terminals
+
 // Runs the CLI with stdin, stdout and stderr on a new pseudo-terminal (as a user at a shell) and
 // returns everything it wrote there.
 CliRun run_on_terminal(const std::string& args) {
   CliRun r;
   int master = -1;
   const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
-  if (pid < 0) return r;
+  if (pid < 0) {
+    r.code = kNoTerminal;
+    return r;
+  }
   if (pid == 0) {
     const std::string cmd = std::string(ACLIGHT_CLI) + " " + args;
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
@@ -71,6 +76,7 @@ TEST(RelightWorldCliTest, ProgressBarOnATerminalOnly) {
   const CliRun tty = run_on_terminal(
       "relight-world --synthetic builtin --t 0.5 --size 12 --threads 2 "
       "--probe-mib 4 --repeats 0");
+  if (tty.code == kNoTerminal) GTEST_SKIP() << "forkpty: no pseudo-terminal on this system";
   ASSERT_EQ(tty.code, 0) << tty.out;
   EXPECT_NE(tty.out.find("\r\x1b[K"), std::string::npos) << tty.out;
   for (const char* stage : {"generate", "decode", "geometry", "relight"}) {
