@@ -32,6 +32,16 @@ if(ACLIGHT_SANITIZE)
   add_link_options(-fsanitize=${ACLIGHT_SANITIZE})
 endif()
 
+# In the sanitizer build, code that only drives the library (the CLI's argument handling and
+# printing, the test programs' assertions and fixtures) compiles at -O0: CLI11's inline code and
+# gtest-heavy files were most of that build's time. Every sanitizer check stays on, and the
+# library itself keeps the build's optimisation.
+function(aclight_sanitizer_build_at_O0 target)
+  if(ACLIGHT_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -64,15 +74,6 @@ if(ACLIGHT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # In the sanitizer build the test programs' own code (assertions and fixtures around library
-  # calls) compiles at -O0: gtest-heavy files were most of that build's time. Every sanitizer
-  # check stays on, and the library under test keeps the build's optimisation.
-  function(aclight_sanitized_test_code name)
-    if(ACLIGHT_SANITIZE)
-      target_compile_options(${name} PRIVATE -O0)
-    endif()
-  endfunction()
-
   # aclight_add_test(NAME src...): one GoogleTest executable per area, cases registered in CTest.
   function(aclight_add_test name)
     add_executable(${name} ${ARGN})
@@ -80,7 +81,7 @@ if(ACLIGHT_BUILD_TESTS)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    aclight_sanitized_test_code(${name})
+    aclight_sanitizer_build_at_O0(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endfunction()
   file(GLOB ACLIGHT_TEST_AREAS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)

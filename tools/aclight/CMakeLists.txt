@@ -5,12 +5,7 @@ set_target_properties(aclight_cli PROPERTIES OUTPUT_NAME aclight
   # Unity batches (command.hpp, ACLIGHT_FILE_LOCAL): CLI11 compiled 4 times instead of 25.
   UNITY_BUILD ${ACLIGHT_CLI_UNITY} UNITY_BUILD_BATCH_SIZE 7 UNITY_BUILD_UNIQUE_ID ACLIGHT_UNITY_ID)
 target_compile_options(aclight_cli PRIVATE ${ACLIGHT_WARNINGS})
-if(ACLIGHT_SANITIZE)
-  # The sanitizer build compiles the CLI (argument handling and printing around library calls) at
-  # -O0: CLI11's inline code instrumented at -O1 made each subcommand file cost ~20 s; every
-  # sanitizer check stays on, and the library it calls keeps the build's own optimisation.
-  target_compile_options(aclight_cli PRIVATE -O0)
-endif()
+aclight_sanitizer_build_at_O0(aclight_cli)
 target_compile_definitions(aclight_cli PRIVATE ACLIGHT_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(aclight_cli PRIVATE aclight nlohmann_json::nlohmann_json)
 # `curves` draws with cairo and writes PNG through cairo's writer.
