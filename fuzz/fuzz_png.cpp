@@ -15,6 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (image->width <= 0 || image->height <= 0) std::abort();
   const auto pixels = static_cast<std::uint64_t>(image->width) * image->height;
-  if (pixels > (std::uint64_t{1} << 28) || image->rgba.size() != pixels * 4) std::abort();
+  if (pixels > aclight::kMaxPngPixels || image->rgba.size() != pixels * 4) std::abort();
   return 0;
 }

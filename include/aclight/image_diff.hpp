@@ -21,6 +21,9 @@ struct RgbaImage {
   std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
 };
 
+// The largest image the PNG readers accept, in pixels (checked before allocating).
+inline constexpr std::uint64_t kMaxPngPixels = std::uint64_t{1} << 28;
+
 // Reads any PNG (grey, palette, 16-bit, with or without alpha) as 8-bit RGBA. Errors name the
 // file and what libpng reported.
 Result<RgbaImage> read_png_rgba(const std::string& path);

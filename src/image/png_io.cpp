@@ -13,14 +13,11 @@
 namespace aclight {
 namespace {
 
-// Larger images are refused before allocating (DESIGN.md "Errors": sizes checked first).
-constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
-
 // After a successful png_image_begin_read_*: checks the size before allocating, then decodes
 // to 8-bit RGBA. Frees the image in every case.
 Result<RgbaImage> finish_read(png_image& image, const std::string& name) {
   const std::uint64_t pixels = std::uint64_t{image.width} * image.height;
-  if (image.width == 0 || image.height == 0 || pixels > kMaxPixels ||
+  if (image.width == 0 || image.height == 0 || pixels > kMaxPngPixels ||
       image.width > static_cast<png_uint_32>(std::numeric_limits<int>::max()) ||
       image.height > static_cast<png_uint_32>(std::numeric_limits<int>::max())) {
     png_image_free(&image);
