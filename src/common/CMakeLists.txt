@@ -1,1 +1,1 @@
-target_sources(aclight PRIVATE error.cpp)
+target_sources(aclight PRIVATE error.cpp record_id.cpp)

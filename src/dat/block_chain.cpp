@@ -9,11 +9,7 @@
 
 namespace aclight::dat {
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
+std::string hex(std::uint32_t v) { return format_record_id(v); }
 
 Error error(const DatFile::Impl& f, ErrorCode code, std::uint64_t id, std::uint64_t offset,
             const std::string& what) {

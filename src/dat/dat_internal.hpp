@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "aclight/dat.hpp"
+#include "aclight/record_id.hpp"
+#include "common/bytes.hpp"
 
 namespace aclight {
 
@@ -35,9 +37,9 @@ namespace dat {
 inline constexpr int kBranches = 62;
 inline constexpr int kMaxEntries = 61;
 
+using detail::load_u32_le;
 inline std::uint32_t load_u32(const std::uint8_t* p) {
-  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
-         (std::uint32_t{p[3]} << 24);
+  return load_u32_le(p);
 }
 
 std::string hex(std::uint32_t v);

@@ -5,17 +5,9 @@
 #include <cstdio>
 
 #include "aclight/region.hpp"
-#include "records/byte_io.hpp"
+#include "common/bytes.hpp"
 
 namespace aclight {
-
-namespace detail {
-std::string hex32(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
-}  // namespace detail
 
 namespace {
 

@@ -15,6 +15,7 @@
 
 #include "aclight/dat.hpp"
 #include "aclight/landblock.hpp"
+#include "aclight/record_id.hpp"
 #include "aclight/synthetic.hpp"
 #include "aclight/terrain.hpp"
 #include "aclight/world.hpp"
@@ -30,9 +31,7 @@ double seconds_since(Clock::time_point start) {
 }
 
 std::string hex_id(std::uint32_t id) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", id);
-  return buf;
+  return format_record_id(id);
 }
 
 constexpr std::size_t kChunk = 64;  // blocks per work item

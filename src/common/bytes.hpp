@@ -1,6 +1,9 @@
-// Little-endian byte reading and writing for record decoders (spec ac-formats §0.3, §2).
-// ByteReader never reads past its span: every read checks the bytes remaining and records the
-// first failure with the byte offset, so decoders can be written straight-line and check once.
+// Little-endian bytes, the one place the library reads and writes them (docs/dat.md: every
+// integer and float in a dat is little-endian, lists are count-prefixed, PStrings padded to 4).
+// load_le/store_le are the raw helpers; ByteReader is the bounded reader every record decoder
+// uses (it never reads past its span: each read checks the bytes remaining and records the first
+// failure with the byte offset, so decoders can be written straight-line and check once);
+// ByteWriter is its mirror for the encoders.
 #pragma once
 
 #include <cstdint>
@@ -9,11 +12,43 @@
 #include <string>
 #include <vector>
 
+#include "aclight/record_id.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight::detail {
 
-std::string hex32(std::uint32_t v);  // "0x13000000"
+inline std::uint16_t load_u16_le(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(p[0] | (static_cast<unsigned>(p[1]) << 8));
+}
+inline std::uint32_t load_u32_le(const std::uint8_t* p) {
+  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
+         (std::uint32_t{p[3]} << 24);
+}
+inline std::uint64_t load_u64_le(const std::uint8_t* p) {
+  return std::uint64_t{load_u32_le(p)} | (std::uint64_t{load_u32_le(p + 4)} << 32);
+}
+inline float load_f32_le(const std::uint8_t* p) {
+  const std::uint32_t b = load_u32_le(p);
+  float f;
+  std::memcpy(&f, &b, 4);
+  return f;
+}
+inline void store_u16_le(std::uint8_t* p, std::uint16_t v) {
+  p[0] = static_cast<std::uint8_t>(v);
+  p[1] = static_cast<std::uint8_t>(v >> 8);
+}
+inline void store_u32_le(std::uint8_t* p, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+inline void store_u64_le(std::uint8_t* p, std::uint64_t v) {
+  store_u32_le(p, static_cast<std::uint32_t>(v));
+  store_u32_le(p + 4, static_cast<std::uint32_t>(v >> 32));
+}
+inline void store_f32_le(std::uint8_t* p, float f) {
+  std::uint32_t b;
+  std::memcpy(&b, &f, 4);
+  store_u32_le(p, b);
+}
 
 class ByteReader {
  public:
@@ -21,8 +56,7 @@ class ByteReader {
   // when an error is recorded, so the happy path allocates nothing.
   ByteReader(std::span<const std::uint8_t> bytes, const char* kind) : bytes_(bytes), kind_(kind) {
     if (bytes.size() >= 4) {
-      id_ = std::uint32_t{bytes[0]} | (std::uint32_t{bytes[1]} << 8) |
-            (std::uint32_t{bytes[2]} << 16) | (std::uint32_t{bytes[3]} << 24);
+      id_ = load_u32_le(bytes.data());
       has_id_ = true;
     }
   }
@@ -32,7 +66,8 @@ class ByteReader {
   bool failed() const { return failed_; }
   const Error& error() const { return error_; }
   std::string what() const {
-    return has_id_ ? std::string(kind_) + " record " + hex32(id_) : std::string(kind_) + " record";
+    return has_id_ ? std::string(kind_) + " record " + format_record_id(id_)
+                   : std::string(kind_) + " record";
   }
 
   // Records an error (the first one wins) and puts the reader in the failed state.
@@ -55,16 +90,13 @@ class ByteReader {
 
   std::uint32_t u32(const char* field) {
     if (!need(4, field)) return 0;
-    std::uint32_t v = std::uint32_t{bytes_[pos_]} | (std::uint32_t{bytes_[pos_ + 1]} << 8) |
-                      (std::uint32_t{bytes_[pos_ + 2]} << 16) |
-                      (std::uint32_t{bytes_[pos_ + 3]} << 24);
+    std::uint32_t v = load_u32_le(bytes_.data() + pos_);
     pos_ += 4;
     return v;
   }
   std::uint16_t u16(const char* field) {
     if (!need(2, field)) return 0;
-    std::uint16_t v =
-        static_cast<std::uint16_t>(bytes_[pos_] | (static_cast<unsigned>(bytes_[pos_ + 1]) << 8));
+    std::uint16_t v = load_u16_le(bytes_.data() + pos_);
     pos_ += 2;
     return v;
   }
