@@ -1,1 +1,1 @@
-target_sources(aclight PRIVATE error.cpp record_id.cpp)
+target_sources(aclight PRIVATE check.cpp error.cpp record_id.cpp)

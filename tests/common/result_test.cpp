@@ -36,3 +36,49 @@ TEST(Color8, ByteToFloatFactorIsRetailBits) {
 }
 
 }  // namespace aclight
+
+namespace {
+
+aclight::Result<int> half_of_even(int v) {
+  if (v % 2) return aclight::Error{aclight::ErrorCode::kBadValue, std::to_string(v) + " is odd"};
+  return v / 2;
+}
+
+aclight::Result<int> quarter(int v) {
+  ACLIGHT_TRY_ASSIGN(int h, half_of_even(v));
+  ACLIGHT_TRY_ASSIGN(h, half_of_even(h));
+  return h;
+}
+
+aclight::Status check_even(int v) {
+  ACLIGHT_TRY(half_of_even(v));
+  return {};
+}
+
+}  // namespace
+
+TEST(ResultMacros, TryAssignPassesValuesAndReturnsTheFirstError) {
+  EXPECT_EQ(*quarter(12), 3);
+  auto r = quarter(6);  // 6 -> 3, then 3 is odd
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, aclight::ErrorCode::kBadValue);
+  EXPECT_EQ(r.error().message, "3 is odd");
+}
+
+TEST(ResultMacros, TryReturnsTheErrorFromAStatusFunction) {
+  EXPECT_TRUE(check_even(4).ok());
+  aclight::Status s = check_even(5);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().message, "5 is odd");
+}
+
+#include "common/check.hpp"
+
+namespace {
+void needs_four(int n) { ACLIGHT_CHECK(n == 4, "n must be four"); }
+}  // namespace
+
+TEST(CheckDeathTest, AViolatedPreconditionAbortsWithItsMessage) {
+  needs_four(4);
+  EXPECT_DEATH(needs_four(3), "precondition failed in needs_four .*n == 4: n must be four");
+}
