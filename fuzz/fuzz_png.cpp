@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "aclight/image_diff.hpp"
+#include "aclight/image.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   auto image = aclight::decode_png_rgba({data, size}, "fuzz input");

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "aclight/image_diff.hpp"
+#include "aclight/image.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/result.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <system_error>
 
-#include "aclight/image_diff.hpp"
+#include "aclight/image.hpp"
 
 namespace aclight {
 namespace {

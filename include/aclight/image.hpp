@@ -1,0 +1,32 @@
+// RGBA8 images and PNG files: the picture type every renderer, texture decoder and tool shares.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "aclight/result.hpp"
+
+namespace aclight {
+
+// An 8-bit sRGB image, 4 bytes per pixel (r, g, b, a), rows top to bottom, no padding.
+struct RgbaImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
+};
+
+// The largest image the PNG readers accept, in pixels (checked before allocating).
+inline constexpr std::uint64_t kMaxPngPixels = std::uint64_t{1} << 28;
+
+// Reads any PNG (grey, palette, 16-bit, with or without alpha) as 8-bit RGBA. Errors name the
+// file and what libpng reported.
+Result<RgbaImage> read_png_rgba(const std::string& path);
+// The same from PNG bytes in memory; `name` stands for the source in error messages.
+Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes,
+                                  const std::string& name = "PNG data");
+// Writes an 8-bit RGBA PNG through a temporary file renamed into place.
+Status write_png_rgba(const std::string& path, const RgbaImage& image);
+
+}  // namespace aclight
