@@ -1,0 +1,3 @@
+# The asset records (docs/assets.md): one file per record type or algorithm.
+file(GLOB ACLIGHT_ASSET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+target_sources(aclight PRIVATE ${ACLIGHT_ASSET_SOURCES})

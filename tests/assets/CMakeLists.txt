@@ -1,0 +1,1 @@
+aclight_add_test(test_assets asset_type_test.cpp)
