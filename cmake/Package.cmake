@@ -30,6 +30,8 @@ install(TARGETS ${ACLIGHT_EXPORTED} EXPORT aclightTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/aclight DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The C# wrapper (bindings/csharp/AcLight.cs, docs/c-api.md "C#"), a source file the user compiles.
+install(FILES ${PROJECT_SOURCE_DIR}/bindings/csharp/AcLight.cs DESTINATION ${CMAKE_INSTALL_DATADIR}/aclight/csharp)
 if(EXISTS ${PROJECT_SOURCE_DIR}/shaders)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aclight/shaders)
 endif()

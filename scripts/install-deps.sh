@@ -12,6 +12,7 @@ packages=(
   libpng-dev libcairo2-dev fonts-dejavu-core
   libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL on llvmpipe
   glslang-tools                      # glslangValidator checks every shader
+  mono-mcs mono-runtime              # the C# binding test (tests/csharp): mcs and mono
 )
 
 missing=()

@@ -1,20 +1,13 @@
 # cmake -P script behind the package_consumer test (tests/package/CMakeLists.txt).
 cmake_minimum_required(VERSION 3.25)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    string(REPLACE ";" " " cmd "${ARGN}")
-    message(FATAL_ERROR "failed (${rc}): ${cmd}\n${out}\n${err}")
-  endif()
-  set(RUN_OUTPUT "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/install_tree.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
 # 1. Install into a fresh prefix.
-run(${CMAKE_COMMAND} --install ${ACLIGHT_BUILD_DIR} --prefix ${prefix})
+aclight_install_tree(${ACLIGHT_BUILD_DIR} ${prefix})
 foreach(f include/aclight/aclight.h include/aclight/lighting.hpp lib/libaclight.a
           lib/libaclight.so lib/cmake/aclight/aclightConfig.cmake lib/pkgconfig/aclight.pc
           bin/aclight)
