@@ -24,5 +24,6 @@ add_test(NAME csharp_binding
     -DMONO=${ACLIGHT_MONO}
     -DVERSION=${PROJECT_VERSION}
     -DSANITIZE=${ACLIGHT_SANITIZE}
+    -DDOC=${PROJECT_SOURCE_DIR}/docs/c-api.md
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_csharp.cmake)
 set_tests_properties(csharp_binding PROPERTIES TIMEOUT 300)
