@@ -24,11 +24,12 @@ static class AcLightTest {
   }
 
   static void Near(double actual, double expected, double tol, string what) {
-    Check(Math.Abs(actual - expected) <= tol,
-          what + " = " + actual.ToString("R") + ", expected " + expected.ToString("R") + " (tol " + tol + ")");
+    Check(Math.Abs(actual - expected) <= tol, what + " = " + actual.ToString("R") + ", expected " +
+                                                  expected.ToString("R") + " (tol " + tol + ")");
   }
 
-  static T Throws<T>(Action action, string what) where T : Exception {
+  static T Throws<T>(Action action, string what)
+      where T : Exception {
     try {
       action();
     } catch (T e) {
@@ -36,8 +37,8 @@ static class AcLightTest {
       return e;
     } catch (Exception e) {
       ++failed_;
-      Console.Error.WriteLine("FAILED: " + what + ": threw " + e.GetType().Name + " (" + e.Message + "), expected " +
-                              typeof(T).Name);
+      Console.Error.WriteLine("FAILED: " + what + ": threw " + e.GetType().Name + " (" + e.Message +
+                              "), expected " + typeof(T).Name);
       return null;
     }
     ++failed_;
@@ -54,7 +55,8 @@ static class AcLightTest {
     var bytes = new List<byte>();
     for (int i = 0;; ++i) {
       byte b = Marshal.ReadByte(p, i);
-      if (b == 0) break;
+      if (b == 0)
+        break;
       bytes.Add(b);
     }
     return System.Text.Encoding.UTF8.GetString(bytes.ToArray());
@@ -63,22 +65,27 @@ static class AcLightTest {
   // An AcLightException from `action` whose message is aclight_last_error() and names `needle`.
   static void ThrowsAcLight(Action action, string needle, string what) {
     var e = Throws<AcLightException>(action, what);
-    if (e == null) return;
+    if (e == null)
+      return;
     string native = NativeLastError();  // no aclight call since the failing one
-    Check(e.Message == native, what + ": message \"" + e.Message + "\" is aclight_last_error \"" + native + "\"");
-    Check(e.Message.Contains(needle), what + ": message \"" + e.Message + "\" names \"" + needle + "\"");
+    Check(e.Message == native,
+          what + ": message \"" + e.Message + "\" is aclight_last_error \"" + native + "\"");
+    Check(e.Message.Contains(needle),
+          what + ": message \"" + e.Message + "\" names \"" + needle + "\"");
   }
 
   // ---- ABI: every marshalled struct matches the C layout, field by field. ----
   static void TestLayout(string layoutFile, bool staticLights) {
     var types = new Dictionary<string, Type> {
-      {"Lighting", typeof(Lighting)}, {"Rgb8", typeof(Rgb8)},           {"Vec3", typeof(Vec3)},
-      {"Model", typeof(Model)},       {"UboLayout", typeof(UboLayout)}, {"StaticLight", typeof(StaticLight)},
+      { "Lighting", typeof(Lighting) },   { "Rgb8", typeof(Rgb8) },
+      { "Vec3", typeof(Vec3) },           { "Model", typeof(Model) },
+      { "UboLayout", typeof(UboLayout) }, { "StaticLight", typeof(StaticLight) },
     };
     var seen = new Dictionary<string, int>();
     foreach (string line in File.ReadAllLines(layoutFile)) {
       string[] w = line.Split(' ');
-      if (w.Length != 3) continue;
+      if (w.Length != 3)
+        continue;
       Type t = types[w[0]];
       long expected = long.Parse(w[2]);
       if (w[1] == "*") {
@@ -93,9 +100,11 @@ static class AcLightTest {
     // Every public field of the C# structs has a C counterpart (none added on one side only).
     Check(seen.ContainsKey("Lighting") && seen["Lighting"] == typeof(Lighting).GetFields().Length,
           "every Lighting field is in the C layout");
-    Check(seen.ContainsKey("StaticLight") == staticLights, "StaticLight layout present iff the header has it");
+    Check(seen.ContainsKey("StaticLight") == staticLights,
+          "StaticLight layout present iff the header has it");
     if (staticLights) {
-      Check(seen.ContainsKey("StaticLight") && seen["StaticLight"] == typeof(StaticLight).GetFields().Length,
+      Check(seen.ContainsKey("StaticLight") &&
+                seen["StaticLight"] == typeof(StaticLight).GetFields().Length,
             "every StaticLight field is in the C layout");
     }
   }
@@ -104,7 +113,8 @@ static class AcLightTest {
   static void TestLibrary(string libDir, string version) {
     Check(Library.Version == version, "Library.Version " + Library.Version + " == " + version);
     string[] v = version.Split('.');
-    Check(Library.VersionNumber == uint.Parse(v[0]) * 10000 + uint.Parse(v[1]) * 100 + uint.Parse(v[2]),
+    Check(Library.VersionNumber ==
+              uint.Parse(v[0]) * 10000 + uint.Parse(v[1]) * 100 + uint.Parse(v[2]),
           "Library.VersionNumber " + Library.VersionNumber);
     var mapped = new HashSet<string>();
     foreach (string line in File.ReadAllLines("/proc/self/maps")) {
@@ -115,7 +125,8 @@ static class AcLightTest {
     }
     Check(mapped.Count > 0, "libaclight.so is mapped");
     foreach (string path in mapped) {
-      Check(Path.GetDirectoryName(path) == libDir, "libaclight mapped from " + path + ", expected " + libDir);
+      Check(Path.GetDirectoryName(path) == libDir,
+            "libaclight mapped from " + path + ", expected " + libDir);
     }
   }
 
@@ -144,28 +155,30 @@ static class AcLightTest {
 
       // The retail numbers of the issue: a flat normal at noon of builtin Sunny, retail terrain
       // (L_c = min(1, C_c/255·max(0, N·S) + L·A_c/255)), bytes truncated.
-      float[] up = {0f, 0f, 1f};
+      float[] up = { 0f, 0f, 1f };
       float[] rgb = Vertices.Light(noon, Model.RetailTerrain, up);
       Check(rgb.Length == 3, "Light returns 3 floats per vertex");
       Near(rgb[0], 1.0, 1e-6, "noon flat r");
       Near(rgb[1], 0.913013, 1e-6, "noon flat g");
       Near(rgb[2], 0.769518, 1e-6, "noon flat b");
       byte[] rgba = Vertices.LightRgba8(noon, Model.RetailTerrain, up);
-      Check(rgba.Length == 4 && rgba[0] == 255 && rgba[1] == 232 && rgba[2] == 196 && rgba[3] == 255,
-            "noon flat bytes (255, 232, 196, 255): " + string.Join(",", rgba));
+      Check(
+          rgba.Length == 4 && rgba[0] == 255 && rgba[1] == 232 && rgba[2] == 196 && rgba[3] == 255,
+          "noon flat bytes (255, 232, 196, 255): " + string.Join(",", rgba));
 
       // Tilted and facing away (capi_test.c): (1, 0.943078876, 0.790633857) and the ambient alone.
-      float[] three = {0f, 0f, 1f, 0.6f, 0f, 0.8f, -1f, 0f, 0f};
+      float[] three = { 0f, 0f, 1f, 0.6f, 0f, 0.8f, -1f, 0f, 0f };
       rgb = Vertices.Light(noon, Model.RetailTerrain, three);
-      double[] expect = {1.0, 0.913012862, 0.76951772, 1.0, 0.943078876, 0.790633857, 0.315686285, 0.315686285,
-                         0.349999994};
+      double[] expect = { 1.0,         0.913012862, 0.76951772,  1.0,        0.943078876,
+                          0.790633857, 0.315686285, 0.315686285, 0.349999994 };
       for (int i = 0; i < 9; ++i) Near(rgb[i], expect[i], 1e-6, "three normals [" + i + "]");
 
       // Many normals in one call give what one call per vertex gives, bit for bit, every model.
       const int n = 500;
       var normals = new float[3 * n];
       for (int i = 0; i < n; ++i) {
-        double z = 1.0 - 2.0 * (i + 0.5) / n, r = Math.Sqrt(1.0 - z * z), phi = i * 2.399963229728653;
+        double z = 1.0 - 2.0 * (i + 0.5) / n, r = Math.Sqrt(1.0 - z * z),
+               phi = i * 2.399963229728653;
         normals[3 * i] = (float)(r * Math.Cos(phi));
         normals[3 * i + 1] = (float)(r * Math.Sin(phi));
         normals[3 * i + 2] = (float)z;
@@ -182,13 +195,16 @@ static class AcLightTest {
           Vertices.Light(noon, m, one, oneOut);
           Vertices.LightRgba8(noon, m, one, oneBytes);
           for (int c = 0; c < 3; ++c) {
-            if (oneOut[c] != all[3 * i + c] || float.IsNaN(all[3 * i + c])) ++mismatches;
+            if (oneOut[c] != all[3 * i + c] || float.IsNaN(all[3 * i + c]))
+              ++mismatches;
           }
           for (int c = 0; c < 4; ++c) {
-            if (oneBytes[c] != allBytes[4 * i + c]) ++mismatches;
+            if (oneBytes[c] != allBytes[4 * i + c])
+              ++mismatches;
           }
         }
-        Check(mismatches == 0, m + ": " + n + " normals in one call == one call each (" + mismatches + " differ)");
+        Check(mismatches == 0,
+              m + ": " + n + " normals in one call == one call each (" + mismatches + " differ)");
       }
       Check(Vertices.Light(noon, Model.Seed, new float[0]).Length == 0, "no vertices, no colours");
 
@@ -199,40 +215,49 @@ static class AcLightTest {
                 atTime.SunColor.Equals(atT.SunColor),
             "SkyAtTime == SkyAt(its DayGroup, its T)");
       Lighting calendar = region.SkyAt(-1, 0.5f);
-      Check(calendar.DayGroup >= 0 && calendar.DayGroup < region.DayGroupCount, "SkyAt(-1) picks a group");
+      Check(calendar.DayGroup >= 0 && calendar.DayGroup < region.DayGroupCount,
+            "SkyAt(-1) picks a group");
 
       Check(Library.ModelFromName("legacy-mesh") == Model.LegacyMesh, "ModelFromName legacy-mesh");
-      Check(Library.ModelFromName("retail-terrain") == Model.RetailTerrain, "ModelFromName retail-terrain");
+      Check(Library.ModelFromName("retail-terrain") == Model.RetailTerrain,
+            "ModelFromName retail-terrain");
     }
   }
 
   static void TestErrors(string scratch) {
     const string missing = "/nonexistent/dir/region.json";
     ThrowsAcLight(() => Region.Open(missing), missing, "Open(missing file)");
-    ThrowsAcLight(() => Region.Open(missing), "aclight_region_open", "Open(missing file) names the function");
+    ThrowsAcLight(() => Region.Open(missing), "aclight_region_open",
+                  "Open(missing file) names the function");
     string garbage = Path.Combine(scratch, "csharp_garbage.json");
     File.WriteAllText(garbage, "{ \"id\": 318767104, \"land_defs\": [ this is not json");
     ThrowsAcLight(() => Region.Open(garbage), "aclight_region_open", "Open(not JSON)");
     File.Delete(garbage);
     Throws<ArgumentNullException>(() => Region.Open(null), "Open(null)");
-    ThrowsAcLight(() => Library.ModelFromName("no-such-model"), "no-such-model", "ModelFromName(unknown)");
+    ThrowsAcLight(() => Library.ModelFromName("no-such-model"), "no-such-model",
+                  "ModelFromName(unknown)");
 
     Region region = Region.Open("builtin");
     Lighting l = region.SkyAt(0, 0.5f);
-    float[] up = {0f, 0f, 1f};
+    float[] up = { 0f, 0f, 1f };
     ThrowsAcLight(() => region.SkyAt(9999, 0.5f), "aclight_sky_at", "SkyAt(no such group)");
     ThrowsAcLight(() => region.SkyAt(-2, 0.5f), "day_group -2", "SkyAt(-2)");
     ThrowsAcLight(() => region.SkyAt(0, float.NaN), "t is not a finite number", "SkyAt(NaN)");
-    ThrowsAcLight(() => region.SkyAtTime(double.PositiveInfinity), "server_seconds", "SkyAtTime(inf)");
+    ThrowsAcLight(() => region.SkyAtTime(double.PositiveInfinity), "server_seconds",
+                  "SkyAtTime(inf)");
     ThrowsAcLight(() => Vertices.Light(l, (Model)77, up), "unknown model 77", "Light(model 77)");
-    ThrowsAcLight(() => Vertices.LightRgba8(l, (Model)(-1), up), "unknown model -1", "LightRgba8(model -1)");
-    ThrowsAcLight(() => Ubo.Bytes(l, (Model)6, UboLayout.B), "unknown model 6", "Ubo.Bytes(model 6)");
-    ThrowsAcLight(() => Ubo.Bytes(l, Model.Seed, (UboLayout)5), "unknown layout 5", "Ubo.Bytes(layout 5)");
+    ThrowsAcLight(() => Vertices.LightRgba8(l, (Model)(-1), up), "unknown model -1",
+                  "LightRgba8(model -1)");
+    ThrowsAcLight(() => Ubo.Bytes(l, (Model)6, UboLayout.B), "unknown model 6",
+                  "Ubo.Bytes(model 6)");
+    ThrowsAcLight(() => Ubo.Bytes(l, Model.Seed, (UboLayout)5), "unknown layout 5",
+                  "Ubo.Bytes(layout 5)");
     ThrowsAcLight(() => Ubo.Write(l, Model.Seed, UboLayout.B, new byte[Ubo.Size - 1]), "capacity",
                   "Ubo.Write(short buffer)");
     Throws<ArgumentNullException>(() => Vertices.Light(l, Model.Seed, null), "Light(null)");
     Throws<ArgumentException>(() => Vertices.Light(l, Model.Seed, new float[4]), "Light(4 floats)");
-    Throws<ArgumentException>(() => Vertices.LightRgba8(l, Model.Seed, up, new byte[3]), "LightRgba8(short)");
+    Throws<ArgumentException>(() => Vertices.LightRgba8(l, Model.Seed, up, new byte[3]),
+                              "LightRgba8(short)");
     Throws<ArgumentNullException>(() => new Clock(null), "Clock(null)");
 
     // Disposed objects: ObjectDisposedException, never a call with a freed pointer; Dispose twice.
@@ -241,14 +266,17 @@ static class AcLightTest {
     region.Dispose();
     Throws<ObjectDisposedException>(() => region.SkyAt(0, 0.5f), "SkyAt after Dispose");
     Throws<ObjectDisposedException>(() => region.SkyAtTime(0.0), "SkyAtTime after Dispose");
-    Throws<ObjectDisposedException>(() => { int unused = region.DayGroupCount; }, "DayGroupCount after Dispose");
+    Throws<ObjectDisposedException>(() => { int unused = region.DayGroupCount; },
+                                    "DayGroupCount after Dispose");
     Throws<ObjectDisposedException>(() => new Clock(region), "Clock(disposed region)");
     Check(clock.Advance(10.0), "a clock outlives its region (it holds a copy)");
     clock.Dispose();
     clock.Dispose();
     Throws<ObjectDisposedException>(() => clock.Advance(20.0), "Advance after Dispose");
-    Throws<ObjectDisposedException>(() => { Lighting unused = clock.Lighting; }, "Lighting after Dispose");
-    Throws<ObjectDisposedException>(() => clock.SetAlwaysDaylight(true), "SetAlwaysDaylight after Dispose");
+    Throws<ObjectDisposedException>(() => { Lighting unused = clock.Lighting; },
+                                    "Lighting after Dispose");
+    Throws<ObjectDisposedException>(() => clock.SetAlwaysDaylight(true),
+                                    "SetAlwaysDaylight after Dispose");
     Throws<ObjectDisposedException>(() => clock.SetEnvirons(1), "SetEnvirons after Dispose");
   }
 
@@ -269,8 +297,8 @@ static class AcLightTest {
       Near(l.T, 0.5, 0.0, "always daylight: T");
       using (Region again = Region.Open("builtin")) {
         Lighting noon = again.SkyAt(l.DayGroup, 0.5f);
-        Check(l.Sun.Equals(noon.Sun) && l.SunColor.Equals(noon.SunColor) && l.AmbientColor.Equals(noon.AmbientColor) &&
-                  l.AmbientLevel == noon.AmbientLevel,
+        Check(l.Sun.Equals(noon.Sun) && l.SunColor.Equals(noon.SunColor) &&
+                  l.AmbientColor.Equals(noon.AmbientColor) && l.AmbientLevel == noon.AmbientLevel,
               "always daylight: the noon lighting of the day group");
       }
       clock.SetAlwaysDaylight(false);
@@ -282,7 +310,8 @@ static class AcLightTest {
       for (double now = 40.0; now < 640.0; now += 1.0) clock.Advance(now);
       l = clock.Lighting;
       Near(l.AmbientLevel, 0.4f, 0.0, "environs 1: AmbientLevel");
-      Check(l.AmbientColor.Equals(new Rgb8(0x96, 0, 0)), "environs 1: AmbientColor " + l.AmbientColor);
+      Check(l.AmbientColor.Equals(new Rgb8(0x96, 0, 0)),
+            "environs 1: AmbientColor " + l.AmbientColor);
       ThrowsAcLight(() => clock.Advance(double.NaN), "aclight_clock_advance", "Advance(NaN)");
     }
   }
@@ -305,7 +334,8 @@ static class AcLightTest {
     Near(F(b, 12), 1.0, 0.0, "B cell_ambient.w (light count)");
     // The sun slot: retail terrain dots N with the sun vector itself, range 0 (directional),
     // colour = sun bytes / 255, intensity 1.
-    Check(F(b, 16) == noon.Sun.X && F(b, 20) == noon.Sun.Y && F(b, 24) == noon.Sun.Z, "B light 0 = SkyAt's Sun");
+    Check(F(b, 16) == noon.Sun.X && F(b, 20) == noon.Sun.Y && F(b, 24) == noon.Sun.Z,
+          "B light 0 = SkyAt's Sun");
     Near(F(b, 28), 0.0, 0.0, "B light 0 range");
     Near(F(b, 32), 250 / 255.0, 1e-6, "B light 0 r");
     Near(F(b, 36), 215 / 255.0, 1e-6, "B light 0 g");
@@ -335,19 +365,19 @@ static class AcLightTest {
   }
 
   static StaticLight Directional(Vec3 dir, Vec3 color, float intensity) {
-    return new StaticLight {Type = StaticLightType.Directional, Direction = dir, Color = color, Intensity = intensity};
+    return new StaticLight { Type = StaticLightType.Directional, Direction = dir, Color = color,
+                             Intensity = intensity };
   }
 
   static StaticLight Point(Vec3 pos, Vec3 color, float intensity, float falloff) {
-    return new StaticLight {
-      Type = StaticLightType.Point, Position = pos, Color = color, Intensity = intensity, Falloff = falloff
-    };
+    return new StaticLight { Type = StaticLightType.Point, Position = pos, Color = color,
+                             Intensity = intensity, Falloff = falloff };
   }
 
   static void CheckBake(StaticLight[] lights, byte[] expect, string what) {
     // Two vertices at the origin: normal up, normal down.
-    float[] positions = {0f, 0f, 0f, 0f, 0f, 0f};
-    float[] normals = {0f, 0f, 1f, 0f, 0f, -1f};
+    float[] positions = { 0f, 0f, 0f, 0f, 0f, 0f };
+    float[] normals = { 0f, 0f, 1f, 0f, 0f, -1f };
     byte[] got = StaticLights.Bake(positions, normals, lights);
     bool ok = got.Length == expect.Length;
     for (int i = 0; ok && i < got.Length; ++i) ok = got[i] == expect[i];
@@ -365,46 +395,53 @@ static class AcLightTest {
     var up = new Vec3(0f, 0f, 1f);
     if (!available) {
       // The C API of this build has no bake: the wrapper says so, as an AcLightException.
-      var e = Throws<AcLightException>(() => StaticLights.Bake(new float[3], new float[3], new StaticLight[0]),
-                                       "Bake without the entry point");
-      if (e != null) Check(e.Message.Contains("aclight_bake_static_lights"), "message names the entry point");
+      var e = Throws<AcLightException>(
+          () => StaticLights.Bake(new float[3], new float[3], new StaticLight[0]),
+          "Bake without the entry point");
+      if (e != null)
+        Check(e.Message.Contains("aclight_bake_static_lights"), "message names the entry point");
       Console.WriteLine("static lights: not in this C API, Bake checked to throw");
       return;
     }
     // Directional toward +z, intensity 0.5: up gets (0.5, 0.25, 0.125)·255 = (127.5, 63.75,
     // 31.875) → (127, 63, 31); down has L·N = −1 → nothing.
-    CheckBake(new[] {Directional(up, warm, 0.5f)}, new byte[] {127, 63, 31, 255, 0, 0, 0, 255}, "directional");
+    CheckBake(new[] { Directional(up, warm, 0.5f) }, new byte[] { 127, 63, 31, 255, 0, 0, 0, 255 },
+              "directional");
     // Point at (0, 0, 2), falloff 10: dist 2, range 13, N·D = 2, s = (2 + 1)/1.5 = 2, dist² = 4 >
     // 1 → a = 2/8 = 0.25, w = 0.25·(1 − 2/13) = 0.2115385 → 53.94 → 53. Down: s = (−2 + 1)/1.5 < 0.
-    CheckBake(new[] {Point(new Vec3(0f, 0f, 2f), white, 1f, 10f)}, new byte[] {53, 53, 53, 255, 0, 0, 0, 255},
-              "point at distance 2");
+    CheckBake(new[] { Point(new Vec3(0f, 0f, 2f), white, 1f, 10f) },
+              new byte[] { 53, 53, 53, 255, 0, 0, 0, 255 }, "point at distance 2");
     // Point at (0, 0, 0.5): dist² = 0.25 ≤ 1 → a = s/dist; s = (0.5 + 0.25)/1.5 = 0.5, a = 1,
     // w = 1 − 0.5/13 = 0.9615385; min(w·c, c)·255 = (245.19, 122.60, 61.30) → (245, 122, 61).
-    CheckBake(new[] {Point(new Vec3(0f, 0f, 0.5f), warm, 1f, 10f)}, new byte[] {245, 122, 61, 255, 0, 0, 0, 255},
-              "point at distance 0.5");
+    CheckBake(new[] { Point(new Vec3(0f, 0f, 0.5f), warm, 1f, 10f) },
+              new byte[] { 245, 122, 61, 255, 0, 0, 0, 255 }, "point at distance 0.5");
     // Out of range (dist 20 ≥ 13), a spot light (ignored), two directional lights summing to 2
     // (clamped to 1 → 255).
-    CheckBake(new[] {Point(new Vec3(0f, 0f, 20f), white, 1f, 10f)}, new byte[] {0, 0, 0, 255, 0, 0, 0, 255},
-              "point out of range");
+    CheckBake(new[] { Point(new Vec3(0f, 0f, 20f), white, 1f, 10f) },
+              new byte[] { 0, 0, 0, 255, 0, 0, 0, 255 }, "point out of range");
     var spot = Point(new Vec3(0f, 0f, 2f), white, 1f, 10f);
     spot.Type = StaticLightType.Spot;
     spot.Direction = new Vec3(0f, 0f, -1f);
     spot.ConeAngle = 1f;
-    CheckBake(new[] {spot}, new byte[] {0, 0, 0, 255, 0, 0, 0, 255}, "spot ignored");
-    CheckBake(new[] {Directional(up, white, 1f), Directional(up, white, 1f)},
-              new byte[] {255, 255, 255, 255, 0, 0, 0, 255}, "clamped sum");
-    Throws<ArgumentException>(() => StaticLights.Bake(new float[6], new float[3], new StaticLight[0]),
-                              "Bake(normals shorter than positions)");
-    Throws<ArgumentNullException>(() => StaticLights.Bake(new float[3], new float[3], null), "Bake(null lights)");
+    CheckBake(new[] { spot }, new byte[] { 0, 0, 0, 255, 0, 0, 0, 255 }, "spot ignored");
+    CheckBake(new[] { Directional(up, white, 1f), Directional(up, white, 1f) },
+              new byte[] { 255, 255, 255, 255, 0, 0, 0, 255 }, "clamped sum");
+    Throws<ArgumentException>(
+        () => StaticLights.Bake(new float[6], new float[3], new StaticLight[0]),
+        "Bake(normals shorter than positions)");
+    Throws<ArgumentNullException>(() => StaticLights.Bake(new float[3], new float[3], null),
+                                  "Bake(null lights)");
   }
 
   static int Main(string[] args) {
     var opt = new Dictionary<string, string>();
     for (int i = 0; i + 1 < args.Length; i += 2) opt[args[i]] = args[i + 1];
-    foreach (string key in new[] {"--layout", "--lib-dir", "--version", "--scratch", "--static-lights"}) {
+    foreach (string key in new[] { "--layout", "--lib-dir", "--version", "--scratch",
+                                   "--static-lights" }) {
       if (!opt.ContainsKey(key)) {
-        Console.Error.WriteLine("usage: AcLightTest.exe --layout FILE --lib-dir DIR --version X.Y.Z --scratch DIR " +
-                                "--static-lights yes|no (missing " + key + ")");
+        Console.Error.WriteLine(
+            "usage: AcLightTest.exe --layout FILE --lib-dir DIR --version X.Y.Z --scratch DIR " +
+            "--static-lights yes|no (missing " + key + ")");
         return 2;
       }
     }
