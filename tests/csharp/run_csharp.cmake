@@ -54,6 +54,10 @@ if(SANITIZE)
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
   execute_process(COMMAND ${C_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT IS_ABSOLUTE "${asan}" OR NOT EXISTS "${asan}" OR NOT IS_ABSOLUTE "${ubsan}" OR NOT EXISTS "${ubsan}")
+    message(FATAL_ERROR "${C_COMPILER} names no libasan.so/libubsan.so to preload into mono "
+                        "(\"${asan}\", \"${ubsan}\")")
+  endif()
   set(env "LD_PRELOAD=${asan}:${ubsan}"
           "ASAN_OPTIONS=detect_leaks=0:handle_segv=0:allow_user_segv_handler=1:abort_on_error=1"
           "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
