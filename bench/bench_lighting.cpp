@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "aclight/copy_probe.hpp"
 #include "aclight/lighting.hpp"
 
 namespace {
@@ -101,11 +102,12 @@ BENCHMARK(BM_World)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// memcpy of half the packed → RGBA8 traffic (read 21 MB + write 21 MB), one thread.
+// The copy probe (aclight/copy_probe.hpp) over half the packed → RGBA8 traffic (read 21 MB +
+// write 21 MB), one thread.
 void BM_CopyProbe(benchmark::State& state) {
-  std::vector<std::uint32_t> src(kWorld, 7), dst(kWorld, 0);
+  std::vector<std::uint8_t> src(kWorld * 4, 7), dst(kWorld * 4, 0);
   for (auto _ : state) {
-    std::memcpy(dst.data(), src.data(), kWorld * 4);
+    aclight::timed_copy(src, dst, 1);
     benchmark::ClobberMemory();
   }
   state.SetBytesProcessed(state.iterations() * 8 * kWorld);

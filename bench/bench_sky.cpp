@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "aclight/calendar.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/sky.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 // spec leaves room.
 //
 // DatWriter builds a fresh dat from (id, bytes, compress?) records with a balanced multi-level
-// B-tree, writes it to a temporary file beside the target and renames it into place.
+// B-tree and writes it with write_file_atomic (aclight/file_io.hpp).
 #pragma once
 
 #include <cstdint>
@@ -139,10 +139,5 @@ class DatWriter {
   DatWriterOptions options_;
   std::vector<DatWriteRecord> records_;
 };
-
-// Writes bytes to `path` atomically (temporary file in the same directory, then rename).
-Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);
-// Reads a whole file.
-Result<std::vector<std::uint8_t>> read_file(const std::string& path);
 
 }  // namespace aclight

@@ -34,7 +34,7 @@ struct LandDefs {
 
 // Strings are PStrings in the file: raw code-page-1252 bytes, kept as they are.
 struct TimeOfDay {
-  float start = 0.0f;        // fraction of the day
+  float start = 0.0f;          // fraction of the day
   std::uint32_t is_night = 0;  // bool as u32 in the file; kept whole for exact round trips
   std::string name;
   friend bool operator==(const TimeOfDay&, const TimeOfDay&) = default;
@@ -121,8 +121,8 @@ struct Region {
   LandDefs land_defs;
   GameTime game_time;
   std::uint32_t parts_mask = kRegionPartSky;
-  std::optional<SkyDesc> sky;       // present when parts_mask & 0x10
-  std::vector<std::uint8_t> tail;   // the record bytes after SkyDesc, opaque
+  std::optional<SkyDesc> sky;      // present when parts_mask & 0x10
+  std::vector<std::uint8_t> tail;  // the record bytes after SkyDesc, opaque
   friend bool operator==(const Region&, const Region&) = default;
 };
 
@@ -138,23 +138,15 @@ struct SkyKeyframe {
   float dir_bright = 0.0f;
   float dir_heading = 0.0f;
   float dir_pitch = 0.0f;
-  Color8 dir_color_raw;   // not pre-multiplied
+  Color8 dir_color_raw;  // not pre-multiplied
   float amb_bright = 0.0f;
-  Color8 amb_color_raw;   // not pre-multiplied
-  Vec3 sun_color;         // dir_color_raw / 255 * dir_bright
-  Vec3 ambient_color;     // amb_color_raw / 255 * amb_bright
+  Color8 amb_color_raw;  // not pre-multiplied
+  Vec3 sun_color;        // dir_color_raw / 255 * dir_bright
+  Vec3 ambient_color;    // amb_color_raw / 255 * amb_bright
   float min_world_fog = 0.0f, max_world_fog = 0.0f;
   Color8 world_fog_color;
   bool world_fog = false;
 };
 SkyKeyframe convert_time_of_day(const SkyTimeOfDay& tod);
-
-// The embedded default region `builtin` (data/builtin_region.json): the Dereth calendar and
-// sample day groups whose group 0 is the Sunny group of ac-formats §8.2.
-const Region& builtin_region();
-
-// Loads a REGION argument (DESIGN.md "Command line"): a client_portal.dat path (record
-// 0x13000000), a region JSON path, or the word "builtin".
-Result<Region> load_region(const std::string& path_or_builtin);
 
 }  // namespace aclight

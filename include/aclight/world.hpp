@@ -68,8 +68,4 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
 // into place. Returns the number of bytes written.
 Result<std::uint64_t> write_world_lighting(const std::string& path, const WorldLighting& world);
 
-// Memory bandwidth by a copy probe: the best of `repeats` copies of a `bytes` buffer split over
-// `threads` threads (0: every hardware thread), counted as bytes read + bytes written per second.
-double measure_copy_bandwidth(std::size_t bytes, unsigned threads, int repeats = 5);
-
 }  // namespace aclight

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "aclight/load_region.hpp"
 #include "capi_internal.hpp"
 
 using aclight::capi::fail;

@@ -1,2 +1,2 @@
 target_sources(aclight PRIVATE dat_file.cpp block_chain.cpp btree.cpp inflate_record.cpp
-                               dat_writer.cpp file_io.cpp)
+                               dat_writer.cpp)

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "aclight/dat.hpp"
+#include "aclight/file_io.hpp"
 
 namespace aclight {
 

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "aclight/gl.hpp"
+#include "aclight/gl_camera.hpp"
+#include "aclight/gl_renderer.hpp"
 
 namespace aclight {
 

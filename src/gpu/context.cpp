@@ -103,6 +103,18 @@ std::string GlContext::version() const {
   return s != nullptr ? s : "";
 }
 
+GlContextInfo gl_context_info(const GlContext&) {
+  GlContextInfo info;
+  glGetIntegerv(GL_MAJOR_VERSION, &info.major);
+  glGetIntegerv(GL_MINOR_VERSION, &info.minor);
+  GLint mask = 0;
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  info.core_profile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+  info.surfaceless = eglGetCurrentSurface(EGL_DRAW) == EGL_NO_SURFACE &&
+                     eglGetCurrentSurface(EGL_READ) == EGL_NO_SURFACE;
+  return info;
+}
+
 namespace gl_detail {
 
 Error gl_error(const std::string& what) {

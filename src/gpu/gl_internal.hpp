@@ -11,7 +11,10 @@
 #include <string>
 #include <tuple>
 
-#include "aclight/gl.hpp"
+#include "aclight/gl_context.hpp"
+#include "aclight/gl_renderer.hpp"
+#include "aclight/gl_shaders.hpp"
+#include "aclight/gl_testing.hpp"
 
 namespace aclight {
 

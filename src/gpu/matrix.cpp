@@ -1,7 +1,7 @@
 // Mat4: the few matrix operations the cameras need (column-major, OpenGL convention).
 #include <cmath>
 
-#include "aclight/gl.hpp"
+#include "aclight/gl_camera.hpp"
 
 namespace aclight {
 
@@ -21,16 +21,6 @@ Mat4 operator*(const Mat4& a, const Mat4& b) {
     }
   }
   return r;
-}
-
-Vec3 Mat4::transform_point(Vec3 p) const {
-  double v[4];
-  for (int row = 0; row < 4; ++row) {
-    v[row] = static_cast<double>(m[row]) * p.x + static_cast<double>(m[4 + row]) * p.y +
-             static_cast<double>(m[8 + row]) * p.z + m[12 + row];
-  }
-  return Vec3{static_cast<float>(v[0] / v[3]), static_cast<float>(v[1] / v[3]),
-              static_cast<float>(v[2] / v[3])};
 }
 
 Mat4 inverse(const Mat4& a) {

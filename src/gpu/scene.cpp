@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "aclight/gl.hpp"
+#include "aclight/gl_renderer.hpp"
 
 namespace aclight {
 

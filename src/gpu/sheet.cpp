@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "aclight/gl.hpp"
+#include "aclight/gl_sheet.hpp"
 
 namespace aclight {
 

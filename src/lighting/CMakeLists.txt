@@ -4,8 +4,7 @@ target_sources(aclight PRIVATE
   frame_lighting.cpp
   light_vertex.cpp
   light_vertices.cpp
-  light_kernels.cpp
-  worker_pool.cpp)
+  light_kernels.cpp)
 
 if(ACLIGHT_BUILD_FUZZ)
   # No fuzz target lights vertices, and clang's UBSan over Highway's per-target kernels cost

@@ -1,19 +1,19 @@
-// light_vertices: the batch entry points. They check sizes, split large batches over the worker
-// pool (worker_pool.hpp) and call the dispatched SIMD kernels (light_kernels.cpp). Every path
+// light_vertices: the batch entry points. They check sizes, split large batches over the thread
+// pool (common/parallel.hpp) and call the dispatched SIMD kernels (light_kernels.cpp). Every path
 // computes exactly light_vertex (and to_rgba8) per vertex, whatever the split or the target.
 #include <algorithm>
 #include <cassert>
 
 #include "aclight/lighting.hpp"
+#include "common/parallel.hpp"
 #include "lighting/light_kernels.hpp"
-#include "lighting/worker_pool.hpp"
 
 namespace aclight {
 
 namespace {
 
 namespace k = lighting_kernels;
-using lighting_detail::WorkerPool;
+using detail::ThreadPool;
 
 // Below this many vertices one thread does the whole batch (waking the pool costs more).
 constexpr std::size_t kParallelMin = std::size_t{1} << 16;
@@ -31,7 +31,7 @@ template <class Fn>
 void parallel(std::size_t n, BatchOptions options, Fn fn) {
   unsigned threads = 1;
   if (n >= kParallelMin && options.threads != 1) {
-    WorkerPool& pool = WorkerPool::instance();
+    ThreadPool& pool = ThreadPool::instance();
     threads = options.threads == 0 ? pool.size() : std::min(options.threads, pool.size());
   }
   if (threads <= 1) {
@@ -42,7 +42,7 @@ void parallel(std::size_t n, BatchOptions options, Fn fn) {
   std::size_t per = std::min(kTaskVertices, (n + 4 * threads - 1) / (4 * threads));
   per = (per + kChunkAlign - 1) / kChunkAlign * kChunkAlign;
   const auto tasks = static_cast<unsigned>((n + per - 1) / per);
-  WorkerPool::instance().run(tasks, threads, [&](unsigned t) {
+  ThreadPool::instance().run(tasks, threads, [&](unsigned t) {
     const std::size_t begin = per * t;
     fn(begin, std::min(per, n - begin));
   });

@@ -1,1 +1,2 @@
-target_sources(aclight PRIVATE region_codec.cpp landblock_codec.cpp sky_keyframe.cpp load_region.cpp)
+# Record codecs (docs/dat.md): the Region and landblock records and the SkyKeyframe view.
+target_sources(aclight PRIVATE region_codec.cpp landblock_codec.cpp sky_keyframe.cpp)

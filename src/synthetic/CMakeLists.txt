@@ -1,1 +1,9 @@
-target_sources(aclight PRIVATE synthetic_region.cpp synthetic_landblock.cpp synthetic_world.cpp)
+# Test and picture data that is not retail data (aclight/synthetic.hpp, aclight/builtin_terrain.hpp):
+# a synthetic region and world, and the builtin procedural landscape.
+target_sources(aclight PRIVATE synthetic_region.cpp synthetic_landblock.cpp synthetic_world.cpp
+                               builtin_terrain.cpp)
+# The embedded parameters: a custom command's output is only visible to targets of its own
+# directory, so the bytes are compiled in an object library here and linked into aclight.
+add_library(aclight_terrain_data OBJECT)
+aclight_embed(aclight_terrain_data builtin_terrain_json ${PROJECT_SOURCE_DIR}/data/builtin_terrain.json)
+target_sources(aclight PRIVATE $<TARGET_OBJECTS:aclight_terrain_data>)

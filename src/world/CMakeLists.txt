@@ -1,2 +1,2 @@
 # Whole-world relight (include/aclight/world.hpp, docs/relight-world.md).
-target_sources(aclight PRIVATE relight_world.cpp world_lighting_file.cpp copy_bandwidth.cpp)
+target_sources(aclight PRIVATE relight_world.cpp world_lighting_file.cpp)

@@ -19,7 +19,7 @@
 #include "aclight/synthetic.hpp"
 #include "aclight/terrain.hpp"
 #include "aclight/world.hpp"
-#include "parallel.hpp"
+#include "common/parallel.hpp"
 
 namespace aclight {
 namespace {
@@ -45,7 +45,7 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
   world.t = snapshot.t;
   world.day_group = snapshot.day_group;
   world.model = options.model.kind;
-  const unsigned threads = world_detail::resolve_threads(options.threads);
+  const unsigned threads = detail::resolve_threads(options.threads);
   auto report = [&](const char* stage, std::size_t total) {
     return [&options, stage, total](std::size_t done) {
       if (options.progress) options.progress(stage, done, total);
@@ -69,7 +69,7 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
       world.block_ids[i] = landblock_id(static_cast<int>(i / source.blocks_y),
                                         static_cast<int>(i % source.blocks_y));
     }
-    world_detail::parallel_chunks(
+    detail::parallel_chunks(
         n, threads, kChunk,
         [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
@@ -98,7 +98,7 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
     records.resize(n);
     world.block_ids.resize(n);
     std::vector<std::optional<Error>> errors(n);
-    world_detail::parallel_chunks(
+    detail::parallel_chunks(
         n, threads, kChunk,
         [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
@@ -119,7 +119,7 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
   std::vector<Landblock> landblocks(n);
   std::vector<std::optional<Error>> errors(n);
   start = Clock::now();
-  world_detail::parallel_chunks(
+  detail::parallel_chunks(
       n, threads, kChunk,
       [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
@@ -145,7 +145,7 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
   std::vector<Vec3> normals(n * kWorldVerticesPerBlock);
   const std::span<const float, 256> heights{region.land_defs.land_height_table};
   start = Clock::now();
-  world_detail::parallel_chunks(
+  detail::parallel_chunks(
       n, threads, kChunk,
       [&](std::size_t b, std::size_t e) {
         TerrainBlock tb;  // reused: after the first block the chunk allocates nothing

@@ -1,3 +1,5 @@
+#include "aclight/load_region.hpp"
+
 #include <gtest/gtest.h>
 
 #include "aclight/dat.hpp"

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
 #include "gpu/gl_test_support.hpp"
 

@@ -8,6 +8,17 @@ TEST(GlProgramTests, ContextIsHeadlessCore33) {
   ACLIGHT_REQUIRE_GL(ctx);
   EXPECT_FALSE(ctx->renderer().empty());
   std::printf("GL_RENDERER: %s\nGL_VERSION: %s\n", ctx->renderer().c_str(), ctx->version().c_str());
+  // What GlContext::create asks EGL for: a core profile of at least 3.3 (a driver may give a
+  // newer compatible version), current with no window or pbuffer surface bound.
+  const GlContextInfo info = gl_context_info(*ctx);
+  EXPECT_TRUE(info.major > 3 || (info.major == 3 && info.minor >= 3))
+      << "GL " << info.major << "." << info.minor;
+  EXPECT_TRUE(info.core_profile);
+  EXPECT_TRUE(info.surfaceless);
+  // GL_VERSION begins with the same "major.minor" the integer queries give.
+  EXPECT_EQ(ctx->version().rfind(std::to_string(info.major) + "." + std::to_string(info.minor), 0),
+            0u)
+      << ctx->version();
 }
 
 TEST(GlProgramTests, EveryProgramCompilesAndLinks) {

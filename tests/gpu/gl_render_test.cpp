@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "aclight/builtin_terrain.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
 #include "gpu/gl_test_support.hpp"
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "aclight/gl.hpp"
+#include "aclight/gl_testing.hpp"
 
 namespace aclight::test {
 

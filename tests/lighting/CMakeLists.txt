@@ -3,5 +3,4 @@ aclight_add_test(test_lighting
   light_vertex_test.cpp
   to_byte_test.cpp
   batch_test.cpp
-  precision_test.cpp
-  worker_pool_test.cpp)
+  precision_test.cpp)

@@ -2,6 +2,7 @@
 // fixtures.hpp (ac-formats §3.3 calendar, §8.2 Sunny keyframes, §8.4 sky objects).
 #include <gtest/gtest.h>
 
+#include "aclight/load_region.hpp"
 #include "aclight/sky.hpp"
 #include "sky/fixtures.hpp"
 

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <iterator>
 
+#include "aclight/copy_probe.hpp"
 #include "aclight/dat.hpp"
 #include "aclight/landblock.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
 #include "aclight/terrain.hpp"
 #include "aclight/world.hpp"

@@ -4,7 +4,6 @@
 // the relights), and reports the fastest layout against the bandwidth bound, plus the per-
 // landblock time and the plain scalar loop. Method and figures: docs/lighting.md "Benchmark".
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -16,10 +15,8 @@
 #include <string>
 #include <thread>
 #include <vector>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
+#include "aclight/copy_probe.hpp"
 #include "aclight/lighting.hpp"
 #include "command.hpp"
 #include "median.hpp"
@@ -68,45 +65,6 @@ std::vector<aclight::Vec3> synthetic_normals() {
     }
   }
   return n;
-}
-
-// Copies src → dst on `threads` threads, each its own contiguous share; returns the wall time
-// from a common start signal to the last thread's finish (thread creation not counted).
-double timed_copy(const std::uint8_t* src, std::uint8_t* dst, std::size_t bytes, unsigned threads,
-                  bool streaming) {
-  std::atomic<bool> go{false};
-  std::vector<Clock::time_point> end(threads);
-  const std::size_t per = (bytes / threads + 63) / 64 * 64;
-  auto work = [&](unsigned t) {
-    while (!go.load(std::memory_order_acquire)) {
-    }
-    const std::size_t b = std::min(bytes, per * t), e = std::min(bytes, per * (t + 1));
-#if defined(__SSE2__)
-    if (streaming) {
-      auto* d = reinterpret_cast<__m128i*>(dst + b);
-      const auto* s = reinterpret_cast<const __m128i*>(src + b);
-      const std::size_t n = (e - b) / 16;
-      for (std::size_t i = 0; i < n; ++i) _mm_stream_si128(d + i, _mm_load_si128(s + i));
-      _mm_sfence();
-      std::memcpy(dst + b + n * 16, src + b + n * 16, (e - b) - n * 16);
-    } else
-#endif
-    {
-      (void)streaming;
-      std::memcpy(dst + b, src + b, e - b);
-    }
-    end[t] = Clock::now();
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  const Clock::time_point t0 = Clock::now();
-  go.store(true, std::memory_order_release);
-  work(0);
-  for (auto& th : pool) th.join();
-  Clock::time_point last = t0;
-  for (auto e : end) last = std::max(last, e);
-  return std::chrono::duration<double, std::milli>(last - t0).count();
 }
 
 struct Layout {
@@ -185,8 +143,8 @@ int run_bench(bool json, int repeats, unsigned threads_opt) {
 
   for (int warm = 0; warm < 3; ++warm) {
     for (auto& l : layouts) l.run();
-    timed_copy(probe_src.data, probe_dst.data, probe_bytes, threads, false);
-    timed_copy(probe_src.data, probe_dst.data, probe_bytes, threads, true);
+    aclight::timed_copy(probe_src.cspan(), probe_dst.span(), threads, false);
+    aclight::timed_copy(probe_src.cspan(), probe_dst.span(), threads, true);
   }
   for (int r = 0; r < repeats; ++r) {
     for (auto& l : layouts) {
@@ -194,8 +152,10 @@ int run_bench(bool json, int repeats, unsigned threads_opt) {
       l.run();
       l.ms.push_back(ms_since(t0));
     }
-    copy_ms.push_back(timed_copy(probe_src.data, probe_dst.data, probe_bytes, threads, false));
-    stream_ms.push_back(timed_copy(probe_src.data, probe_dst.data, probe_bytes, threads, true));
+    copy_ms.push_back(1e3 *
+                      aclight::timed_copy(probe_src.cspan(), probe_dst.span(), threads, false));
+    stream_ms.push_back(1e3 *
+                        aclight::timed_copy(probe_src.cspan(), probe_dst.span(), threads, true));
   }
   const double copy_med = median(copy_ms), stream_med = median(stream_ms);
   const double probe_ms = std::min(copy_med, stream_med);

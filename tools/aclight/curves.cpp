@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aclight/calendar.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/sky.hpp"
 #include "command.hpp"
 #include "moment.hpp"

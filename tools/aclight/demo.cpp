@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "render_common.hpp"
 

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "aclight/dat.hpp"
+#include "aclight/file_io.hpp"
 #include "command.hpp"
 #include "dat_args.hpp"
 

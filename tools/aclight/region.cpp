@@ -8,7 +8,9 @@
 #include <memory>
 
 #include "aclight/dat.hpp"
+#include "aclight/file_io.hpp"
 #include "aclight/json.hpp"
+#include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "dat_args.hpp"
 

@@ -13,7 +13,9 @@
 #include <thread>
 #include <vector>
 
+#include "aclight/copy_probe.hpp"
 #include "aclight/lighting.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/region.hpp"
 #include "aclight/sky.hpp"
 #include "aclight/world.hpp"

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "moment.hpp"
 #include "render_common.hpp"

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "moment.hpp"
 #include "sky_json.hpp"

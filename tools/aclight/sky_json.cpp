@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "aclight/json.hpp"
+#include "aclight/load_region.hpp"
 
 namespace aclight::cli {
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "aclight/dat.hpp"
+#include "aclight/file_io.hpp"
 #include "aclight/json.hpp"
 #include "aclight/synthetic.hpp"
 #include "command.hpp"

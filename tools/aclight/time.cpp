@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "aclight/calendar.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/sky.hpp"
 #include "command.hpp"
 #include "moment.hpp"

@@ -1,6 +1,7 @@
 // A C++ client of the installed aclight: region, sky, lighting and the image-diff colour maths.
 #include <aclight/image_diff.hpp>
 #include <aclight/lighting.hpp>
+#include <aclight/load_region.hpp>
 #include <aclight/region.hpp>
 #include <aclight/sky.hpp>
 #include <cstdio>

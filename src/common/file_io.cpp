@@ -1,5 +1,6 @@
-// Whole-file reads and atomic writes (DESIGN.md "Errors": writers write a temporary file and
-// rename it into place, so a failure never leaves a half-written output).
+// Whole-file reads and the atomic writer (aclight/file_io.hpp, docs/architecture.md "Files").
+#include "aclight/file_io.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -8,8 +9,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-
-#include "aclight/dat.hpp"
 
 namespace aclight {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "aclight/json.hpp"
-#include "aclight/region.hpp"
+#include "aclight/load_region.hpp"
 
 namespace aclight {
 

@@ -1,18 +1,18 @@
-// WorkerPool: every task runs exactly once per batch, for many back-to-back batches of every
+// ThreadPool: every task runs exactly once per batch, for many back-to-back batches of every
 // size and thread cap, with nesting and concurrent callers (which fall back to running inline).
-#include "lighting/worker_pool.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
 #include <vector>
 
-namespace aclight::lighting_detail {
+#include "common/parallel.hpp"
+
+namespace aclight::detail {
 namespace {
 
-TEST(WorkerPool, EveryTaskOnceAcrossManyBatches) {
-  WorkerPool pool(3);
+TEST(ThreadPool, EveryTaskOnceAcrossManyBatches) {
+  ThreadPool pool(3);
   ASSERT_EQ(pool.size(), 3u);
   std::vector<std::atomic<int>> hits(64);
   for (int batch = 0; batch < 20000; ++batch) {
@@ -24,8 +24,8 @@ TEST(WorkerPool, EveryTaskOnceAcrossManyBatches) {
   }
 }
 
-TEST(WorkerPool, NestedAndConcurrentRunsDoNotDeadlock) {
-  WorkerPool pool(2);
+TEST(ThreadPool, NestedAndConcurrentRunsDoNotDeadlock) {
+  ThreadPool pool(2);
   std::atomic<int> total{0};
   auto outer = [&] {
     for (int r = 0; r < 200; ++r) {
@@ -40,8 +40,8 @@ TEST(WorkerPool, NestedAndConcurrentRunsDoNotDeadlock) {
   EXPECT_EQ(total.load(), 2 * 200 * 8 * 4);
 }
 
-TEST(WorkerPool, SingleThreadPoolRunsOnCaller) {
-  WorkerPool pool(1);
+TEST(ThreadPool, SingleThreadPoolRunsOnCaller) {
+  ThreadPool pool(1);
   const auto self = std::this_thread::get_id();
   int n = 0;
   pool.run(5, 4, [&](unsigned) {
@@ -52,4 +52,4 @@ TEST(WorkerPool, SingleThreadPoolRunsOnCaller) {
 }
 
 }  // namespace
-}  // namespace aclight::lighting_detail
+}  // namespace aclight::detail

@@ -1,0 +1,78 @@
+// The terrain renderer of aclight_gl (docs/gpu.md): terrain meshes built by terrain.hpp, drawn
+// with the shaders of shaders/ into an offscreen framebuffer and read back as images. Every frame
+// is lit from an AtmosphereSnapshot through SceneLightingUbo, so the GPU gives the CPU
+// reference's numbers.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "aclight/gl_camera.hpp"
+#include "aclight/gl_context.hpp"
+#include "aclight/image.hpp"
+#include "aclight/landblock.hpp"
+#include "aclight/lighting.hpp"
+#include "aclight/result.hpp"
+#include "aclight/sky.hpp"
+#include "aclight/terrain.hpp"
+#include "aclight/ubo.hpp"
+
+namespace aclight {
+
+// Several landblocks drawn together. Each block keeps its own vertices and vertex normals, so
+// block-edge vertices have retail's one-sided normals (CLandBlockStruct::calc_lighting,
+// docs/terrain.md "Vertex normals").
+struct TerrainScene {
+  std::vector<TerrainBlock> blocks;
+  // World position of the scene origin: the SW corner of the south-westmost block. Vertex
+  // positions are uploaded relative to it (small numbers, exact in float).
+  float origin_x = 0.0f, origin_y = 0.0f;
+  Bounds3 bounds;  // scene-relative, over every vertex
+};
+// Full-resolution blocks (poly size 1) for each landblock, with `height_table`.
+TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                std::span<const float, 256> height_table);
+
+enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
+// A flat albedo per terrain type (bits 2–6 of the terrain word; docs/terrain.md): greens for
+// grass, browns for dirt, greys for rock, blues for water, white for snow. Not retail textures.
+Color8 terrain_albedo(int terrain_type);
+
+struct TerrainRenderSettings {
+  int width = 512;
+  int height = 512;
+  Camera camera;
+  LightingModel model;
+  AlbedoMode albedo = AlbedoMode::kPalette;
+  UboLayout layout = UboLayout::kB;
+  bool sky = true;  // draw the sky background (else clear to the fog colour)
+  bool fog = true;  // apply the snapshot's world fog (perspective views)
+};
+
+// Uploads a scene once and renders frames of it into an offscreen framebuffer.
+class TerrainRenderer {
+ public:
+  static Result<std::unique_ptr<TerrainRenderer>> create(GlContext& context,
+                                                         const TerrainScene& scene, int width,
+                                                         int height);
+  ~TerrainRenderer();
+  // Draws one frame (the UBO is built from the snapshot for this frame) and waits for it.
+  Status draw(const AtmosphereSnapshot& snapshot, const TerrainRenderSettings& settings);
+  // The last frame, rows top to bottom.
+  RgbaImage read_image() const;
+
+  struct Impl;  // private to src/gpu
+
+ private:
+  TerrainRenderer();
+  std::unique_ptr<Impl> impl_;
+};
+
+// One frame to an image: create + draw + read_image.
+Result<RgbaImage> render_terrain(GlContext& context, const TerrainScene& scene,
+                                 const AtmosphereSnapshot& snapshot,
+                                 const TerrainRenderSettings& settings);
+
+}  // namespace aclight

@@ -1,0 +1,37 @@
+// Test hooks of aclight_gl: what the parity and context tests need to look inside the renderer.
+// Not for drawing pictures (aclight/gl.hpp is the renderer's API).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "aclight/gl_context.hpp"
+#include "aclight/gl_shaders.hpp"
+#include "aclight/lighting.hpp"
+#include "aclight/result.hpp"
+#include "aclight/ubo.hpp"
+
+namespace aclight {
+
+// Per-vertex shader outputs captured by transform feedback (the parity tests): `lit` is the
+// float colour of light_vertex, `bytes` its to_rgba8.
+struct CapturedLighting {
+  std::vector<Rgb> lit;
+  std::vector<Rgba8> bytes;
+};
+// Runs the vertex stage of `kind` (kTerrain, kMesh or kMeshInstanced, with identity transforms
+// and normals as given) over `normals` with `ubo` bound, and reads back its outputs.
+Result<CapturedLighting> capture_vertex_lighting(GlContext& context, ProgramKind kind,
+                                                 const ShaderVariant& variant,
+                                                 const SceneLightingUbo& ubo,
+                                                 std::span<const Vec3> normals);
+
+// What the current context is, as the driver reports it (glGetIntegerv, eglGetCurrentSurface).
+struct GlContextInfo {
+  int major = 0, minor = 0;   // GL_MAJOR_VERSION, GL_MINOR_VERSION
+  bool core_profile = false;  // GL_CONTEXT_PROFILE_MASK has GL_CONTEXT_CORE_PROFILE_BIT
+  bool surfaceless = false;   // no EGL draw or read surface is bound
+};
+GlContextInfo gl_context_info(const GlContext& context);
+
+}  // namespace aclight
