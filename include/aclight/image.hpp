@@ -26,7 +26,9 @@ Result<RgbaImage> read_png_rgba(const std::string& path);
 // The same from PNG bytes in memory; `name` stands for the source in error messages.
 Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes,
                                   const std::string& name = "PNG data");
-// Writes an 8-bit RGBA PNG through a temporary file renamed into place.
+// Encodes an 8-bit RGBA PNG in memory (the image's buffer must match its size).
+Result<std::vector<std::uint8_t>> encode_png_rgba(const RgbaImage& image);
+// Writes an 8-bit RGBA PNG with write_file_atomic (aclight/file_io.hpp).
 Status write_png_rgba(const std::string& path, const RgbaImage& image);
 
 }  // namespace aclight

@@ -9,15 +9,13 @@
 
 namespace aclight::dat {
 
-std::string hex(std::uint32_t v) { return format_record_id(v); }
-
 Error error(const DatFile::Impl& f, ErrorCode code, std::uint64_t id, std::uint64_t offset,
             const std::string& what) {
   char where[64];
   std::snprintf(where, sizeof where, " at byte offset %llu (0x%llX)",
                 static_cast<unsigned long long>(offset), static_cast<unsigned long long>(offset));
-  std::string rec =
-      id == kNoId ? std::string("directory") : "record " + hex(static_cast<std::uint32_t>(id));
+  std::string rec = id == kNoId ? std::string("directory")
+                                : "record " + format_record_id(static_cast<std::uint32_t>(id));
   return Error{code, f.path + ": " + rec + ": " + what + where};
 }
 
@@ -56,14 +54,14 @@ Status read_chain(const DatFile::Impl& f, std::uint32_t first, std::uint32_t siz
       return error(f, ErrorCode::kChainCycle, id, off,
                    std::string(what) + ": block chain revisits the block");
     }
-    std::uint32_t link = load_u32(f.data + off);
+    std::uint32_t link = load_u32_le(f.data + off);
     std::memcpy(out, f.data + off + 4, take);
     out += take;
     remaining -= take;
     if (remaining == 0) return {};
     if (link & 0x80000000u) {
       return error(f, ErrorCode::kFreeBlockInChain, id, off,
-                   std::string(what) + ": link " + hex(link) +
+                   std::string(what) + ": link " + format_record_id(link) +
                        " carries the free-block mark (bit 31) in the block");
     }
     if (link == 0) {

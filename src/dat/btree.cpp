@@ -15,8 +15,8 @@ Status read_node(const DatFile::Impl& f, std::uint32_t offset, std::uint64_t id,
   Status s = read_chain(f, offset, static_cast<std::uint32_t>(f.node_size), id, "B-tree node", buf);
   if (!s) return s;
   node.offset = offset;
-  for (int i = 0; i < kBranches; ++i) node.branches[i] = load_u32(buf + 4 * i);
-  node.count = load_u32(buf + 4 * kBranches);
+  for (int i = 0; i < kBranches; ++i) node.branches[i] = load_u32_le(buf + 4 * i);
+  node.count = load_u32_le(buf + 4 * kBranches);
   if (node.count > static_cast<std::uint32_t>(kMaxEntries)) {
     return error(
         f, ErrorCode::kBadCount, id, offset,
@@ -27,14 +27,14 @@ Status read_node(const DatFile::Impl& f, std::uint32_t offset, std::uint64_t id,
     DatEntry& d = node.entries[i];
     if (f.header.pre_tod) {
       // §1.5: 12-byte entries: id, first-block offset, length.
-      d = DatEntry{load_u32(e), 0, load_u32(e + 4), load_u32(e + 8), 0, 0};
+      d = DatEntry{load_u32_le(e), 0, load_u32_le(e + 4), load_u32_le(e + 8), 0, 0};
     } else {
-      d.flags = load_u32(e);
-      d.id = load_u32(e + 4);
-      d.offset = load_u32(e + 8);
-      d.size = load_u32(e + 12);
-      d.date = static_cast<std::int32_t>(load_u32(e + 16));
-      d.iteration = static_cast<std::int32_t>(load_u32(e + 20));
+      d.flags = load_u32_le(e);
+      d.id = load_u32_le(e + 4);
+      d.offset = load_u32_le(e + 8);
+      d.size = load_u32_le(e + 12);
+      d.date = static_cast<std::int32_t>(load_u32_le(e + 16));
+      d.iteration = static_cast<std::int32_t>(load_u32_le(e + 20));
     }
   }
   return {};
@@ -114,7 +114,7 @@ Result<DatEntry> DatFile::find(std::uint32_t id) const {
                         "B-tree deeper than " + std::to_string(kDatMaxTreeDepth) + " levels, node");
     }
   }
-  return Error{ErrorCode::kNotFound, f.path + ": record " + dat::hex(id) + " not found"};
+  return Error{ErrorCode::kNotFound, f.path + ": record " + format_record_id(id) + " not found"};
 }
 
 Result<std::vector<DatEntry>> DatFile::entries() const {

@@ -24,7 +24,7 @@ Error header_error(const std::string& path, ErrorCode code, std::uint64_t offset
 
 // Parses and validates the header of f (data/size already set).
 Status parse_header(DatFile::Impl& f) {
-  auto u32_at = [&](std::size_t off) { return dat::load_u32(f.data + off); };
+  auto u32_at = [&](std::size_t off) { return detail::load_u32_le(f.data + off); };
   DatHeader& h = f.header;
   std::uint32_t base;
   if (f.size >= kDatHeaderOffset + 0x50 && u32_at(kDatHeaderOffset) == kDatMagic) {
@@ -75,7 +75,8 @@ Status parse_header(DatFile::Impl& f) {
   } else {
     std::uint32_t got = f.size >= kDatHeaderOffset + 4 ? u32_at(kDatHeaderOffset) : 0;
     return header_error(f.path, ErrorCode::kBadMagic, kDatHeaderOffset,
-                        "magic " + dat::hex(got) + " is not 0x00005442 (\"BT\", also not at " +
+                        "magic " + format_record_id(got) +
+                            " is not 0x00005442 (\"BT\", also not at " +
                             "0x12C for the pre-ToD layout)");
   }
   if (h.block_size < kDatMinBlockSize || h.block_size > kDatMaxBlockSize) {
@@ -100,8 +101,9 @@ Status parse_header(DatFile::Impl& f) {
   std::uint32_t root = static_cast<std::uint32_t>(h.root);
   if (root < f.data_start || static_cast<std::uint64_t>(root) + 4 > f.limit) {
     return header_error(f.path, ErrorCode::kOffsetOutOfRange, base + (h.pre_tod ? 0x1C : 0x20),
-                        "root node offset " + dat::hex(root) + " is outside the data area [" +
-                            std::to_string(f.data_start) + ", " + std::to_string(f.limit) + ")");
+                        "root node offset " + format_record_id(root) +
+                            " is outside the data area [" + std::to_string(f.data_start) + ", " +
+                            std::to_string(f.limit) + ")");
   }
   return {};
 }

@@ -38,11 +38,6 @@ inline constexpr int kBranches = 62;
 inline constexpr int kMaxEntries = 61;
 
 using detail::load_u32_le;
-inline std::uint32_t load_u32(const std::uint8_t* p) {
-  return load_u32_le(p);
-}
-
-std::string hex(std::uint32_t v);
 
 // "<file>: record 0x...: <what> at byte offset N (0x...)". With id == kNoId (a directory walk
 // not looking for one record) the record part reads "directory".

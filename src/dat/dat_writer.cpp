@@ -10,6 +10,8 @@
 
 #include "aclight/dat.hpp"
 #include "aclight/file_io.hpp"
+#include "aclight/record_id.hpp"
+#include "common/bytes.hpp"
 
 namespace aclight {
 
@@ -18,10 +20,7 @@ namespace {
 constexpr std::uint32_t kDataStart = 1024;
 
 void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
-  b[at] = static_cast<std::uint8_t>(v);
-  b[at + 1] = static_cast<std::uint8_t>(v >> 8);
-  b[at + 2] = static_cast<std::uint8_t>(v >> 16);
-  b[at + 3] = static_cast<std::uint8_t>(v >> 24);
+  detail::store_u32_le(b.data() + at, v);
 }
 
 struct BuildNode {
@@ -105,7 +104,7 @@ Result<std::vector<std::uint8_t>> DatWriter::build() const {
     const DatWriteRecord& r = records_[uniq[i]];
     if (!r.compress) continue;
     if (o.pre_tod) {
-      return Error{ErrorCode::kUnsupported, "dat writer: record 0x" + std::to_string(r.id) +
+      return Error{ErrorCode::kUnsupported, "dat writer: record " + format_record_id(r.id) +
                                                 ": the pre-ToD layout has no compression flag"};
     }
     uLongf cap = compressBound(static_cast<uLong>(r.bytes.size()));

@@ -28,7 +28,7 @@ Status inflate_record(const DatFile::Impl& f, const DatEntry& entry,
                  "compressed record of " + std::to_string(stored.size()) +
                      " bytes has no room for its u32 uncompressed size, first block");
   }
-  std::uint32_t want = load_u32(stored.data());
+  std::uint32_t want = load_u32_le(stored.data());
   // zlib cannot expand by more than about 1032:1, so a larger claim is a lie; checked before
   // the output buffer is allocated.
   std::uint64_t bound = static_cast<std::uint64_t>(stored.size() - 4) * 1032u + 1024u;

@@ -4,17 +4,16 @@
 
 #include <cmath>
 
+#include "common/colour.hpp"
+
 namespace aclight {
 
 namespace {
 
+using detail::byte_to_float;
+
 Std140Vec4 vec4(Vec3 v, float w) {
   return Std140Vec4{v.x, v.y, v.z, w};
-}
-
-float byte_to_float(std::uint8_t b) {
-  // RGBColor::SetColor32 (spec §0.2): float(byte · f255), exact product then one rounding.
-  return static_cast<float>(static_cast<double>(b) * static_cast<double>(kByteToFloat));
 }
 
 // Layout A's ambient brightness for `model` (what the shader multiplies the unmultiplied colour

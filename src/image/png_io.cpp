@@ -2,12 +2,10 @@
 // bit depth to 8-bit sRGB RGBA and reports errors as messages instead of longjmp'ing into us.
 #include <png.h>
 
-#include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <string>
-#include <system_error>
 
+#include "aclight/file_io.hpp"
 #include "aclight/image.hpp"
 
 namespace aclight {
@@ -62,31 +60,38 @@ Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes, const std
   return finish_read(image, name);
 }
 
-Status write_png_rgba(const std::string& path, const RgbaImage& img) {
+Result<std::vector<std::uint8_t>> encode_png_rgba(const RgbaImage& img) {
   if (img.width <= 0 || img.height <= 0 ||
       img.rgba.size() != static_cast<std::size_t>(img.width) * img.height * 4) {
-    return Error{ErrorCode::kBadValue, path + ": image buffer does not match its size"};
+    return Error{ErrorCode::kBadValue, "image buffer does not match its size"};
   }
-  const std::string tmp = path + ".tmp";
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   image.width = static_cast<png_uint_32>(img.width);
   image.height = static_cast<png_uint_32>(img.height);
   image.format = PNG_FORMAT_RGBA;
-  if (!png_image_write_to_file(&image, tmp.c_str(), 0, img.rgba.data(), 0, nullptr)) {
+  // First call with no buffer: libpng reports the size the encoded image needs.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&image, nullptr, &size, 0, img.rgba.data(), 0, nullptr)) {
     std::string why = image.message;
     png_image_free(&image);
-    std::remove(tmp.c_str());
-    return Error{ErrorCode::kIo, path + ": cannot write PNG: " + why};
+    return Error{ErrorCode::kIo, "cannot encode PNG: " + why};
+  }
+  std::vector<std::uint8_t> out(size);
+  if (!png_image_write_to_memory(&image, out.data(), &size, 0, img.rgba.data(), 0, nullptr)) {
+    std::string why = image.message;
+    png_image_free(&image);
+    return Error{ErrorCode::kIo, "cannot encode PNG: " + why};
   }
   png_image_free(&image);
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return Error{ErrorCode::kIo, path + ": cannot rename into place: " + ec.message()};
-  }
-  return {};
+  out.resize(size);
+  return out;
+}
+
+Status write_png_rgba(const std::string& path, const RgbaImage& img) {
+  auto bytes = encode_png_rgba(img);
+  if (!bytes) return Error{bytes.error().code, path + ": " + bytes.error().message};
+  return write_file_atomic(path, *bytes);
 }
 
 }  // namespace aclight

@@ -1,12 +1,12 @@
 // JSON -> Region (DESIGN.md "Region JSON"; the conventions are listed in aclight/json.hpp).
 // Every error names the JSON path of the offending value, e.g. sky.day_groups[2].sky_times[0].
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "aclight/json.hpp"
+#include "common/hex.hpp"
 
 namespace aclight {
 
@@ -42,21 +42,11 @@ const json& expect_array(const json& v, const std::string& path) {
   return v;
 }
 
-// Parses "0x..." (hex) or a decimal string into a u64, or fails.
+// "0x..." (hex) or a decimal string into a u64 (common/hex.hpp), or fails.
 std::uint64_t parse_uint_string(const std::string& s, const std::string& path) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  int base = 10;
-  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
-    b += 2;
-    base = 16;
-  }
-  std::uint64_t v = 0;
-  auto res = std::from_chars(b, e, v, base);
-  if (res.ec != std::errc() || res.ptr != e || b == e) {
-    fail(ErrorCode::kParse, path, "\"" + s + "\" is not an integer");
-  }
-  return v;
+  const std::optional<std::uint64_t> v = detail::parse_uint(s);
+  if (!v) fail(ErrorCode::kParse, path, "\"" + s + "\" is not an integer");
+  return *v;
 }
 
 std::uint32_t read_u32(const json& v, const std::string& path) {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "aclight/json.hpp"
+#include "common/hex.hpp"
 
 namespace aclight {
 
@@ -123,14 +124,22 @@ class JsonOut {
   bool after_key_ = false;
 };
 
+// `text` in double quotes (a JSON string of characters that need no escape).
+std::string quoted(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out += '"';
+  out += text;
+  out += '"';
+  return out;
+}
+
 std::string float_value(float f) {
   if (std::isfinite(f)) return format_float_shortest(f);
   if (std::isinf(f)) return f > 0 ? "\"inf\"" : "\"-inf\"";
   std::uint32_t bits;
   std::memcpy(&bits, &f, 4);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "\"nan:0x%08X\"", bits);
-  return buf;
+  return quoted("nan:" + detail::format_hex32(bits));
 }
 
 std::string double_value(double d) {
@@ -138,15 +147,11 @@ std::string double_value(double d) {
   if (std::isinf(d)) return d > 0 ? "\"inf\"" : "\"-inf\"";
   std::uint64_t bits;
   std::memcpy(&bits, &d, 8);
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "\"nan:0x%016llX\"", static_cast<unsigned long long>(bits));
-  return buf;
+  return quoted("nan:" + detail::format_hex64(bits));
 }
 
 std::string color_value(std::uint32_t argb) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "\"0x%08X\"", argb);
-  return buf;
+  return quoted(detail::format_hex32(argb));
 }
 
 void f(JsonOut& o, const char* k, float v) {

@@ -12,7 +12,8 @@ namespace aclight {
 
 namespace {
 
-using lighting_detail::byte_to_float;
+using detail::byte_to_float;
+using detail::scale_color;
 
 constexpr float kEpsilon = 0.00019999999f;  // F_EPSILON, float 0.0002 (spec §0.1 table)
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -121,9 +122,7 @@ FrameLighting seed(const LightingState& s, const LightingModel& m) {
                    byte_to_float(s.sun_color.b)};
   const float level =
       static_cast<float>(d(s.ambient_level) + length_xyz(s.sun) * d(m.sun_ambient_scale));
-  f.ambient_rgb =
-      Vec3{byte_to_float(s.ambient_color.r) * level, byte_to_float(s.ambient_color.g) * level,
-           byte_to_float(s.ambient_color.b) * level};
+  f.ambient_rgb = scale_color(s.ambient_color, level);
   f.ndotl_floor = m.ndotl_floor;
   f.ceiling = 1.0f;
   return f;
@@ -136,9 +135,7 @@ FrameLighting legacy(const LightingState& s, const LightingModel& m) {
   const double len = length_xyz(s.sun);
   const float dir_bright = static_cast<float>(len);
   const Vec3 toward = normalised(s.sun, len);  // −sun_dir
-  f.sun_rgb =
-      Vec3{byte_to_float(s.sun_color.r) * dir_bright, byte_to_float(s.sun_color.g) * dir_bright,
-           byte_to_float(s.sun_color.b) * dir_bright};
+  f.sun_rgb = scale_color(s.sun_color, dir_bright);
   const Rgb amb =
       m.baked_cell_ambient ? *m.baked_cell_ambient : lighting_detail::legacy_cell_ambient(s);
   f.ambient_rgb = Vec3{amb.r, amb.g, amb.b};

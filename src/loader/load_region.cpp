@@ -12,13 +12,14 @@
 #include "aclight/dat.hpp"
 #include "aclight/file_io.hpp"
 #include "aclight/json.hpp"
+#include "common/bytes.hpp"
 
 namespace aclight {
 
 namespace {
 
 std::uint32_t u32_at(const std::vector<std::uint8_t>& b, std::size_t at) {
-  return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (std::uint32_t{b[at + 3]} << 24);
+  return detail::load_u32_le(b.data() + at);
 }
 
 bool has_dat_magic(const std::vector<std::uint8_t>& b) {

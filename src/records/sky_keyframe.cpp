@@ -1,18 +1,9 @@
 // SkyTimeOfDay -> SkyKeyframe (DESIGN.md "Names"): both the raw colours with their brightness
 // scalars and the pre-multiplied compatibility colours.
 #include "aclight/region.hpp"
+#include "common/colour.hpp"
 
 namespace aclight {
-
-namespace {
-// channel / 255 * bright, in that order: the byte is scaled by the retail factor float(1/255)
-// (spec retail-behaviour §0.2, SmartBox RGBColor::SetColor32) and then by the scalar.
-Vec3 premultiply(Color8 c, float bright) {
-  return Vec3{static_cast<float>(c.r) * kByteToFloat * bright,
-              static_cast<float>(c.g) * kByteToFloat * bright,
-              static_cast<float>(c.b) * kByteToFloat * bright};
-}
-}  // namespace
 
 SkyKeyframe convert_time_of_day(const SkyTimeOfDay& tod) {
   SkyKeyframe k;
@@ -23,8 +14,9 @@ SkyKeyframe convert_time_of_day(const SkyTimeOfDay& tod) {
   k.dir_color_raw = Color8::from_argb(tod.dir_color);
   k.amb_bright = tod.amb_bright;
   k.amb_color_raw = Color8::from_argb(tod.amb_color);
-  k.sun_color = premultiply(k.dir_color_raw, tod.dir_bright);
-  k.ambient_color = premultiply(k.amb_color_raw, tod.amb_bright);
+  // channel / 255 * bright, in that order (RGBColor::SetColor32, then the scalar).
+  k.sun_color = detail::scale_color(k.dir_color_raw, tod.dir_bright);
+  k.ambient_color = detail::scale_color(k.amb_color_raw, tod.amb_bright);
   k.min_world_fog = tod.min_world_fog;
   k.max_world_fog = tod.max_world_fog;
   k.world_fog_color = Color8::from_argb(tod.world_fog_color);

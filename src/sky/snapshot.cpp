@@ -6,36 +6,24 @@
 #include <string>
 
 #include "aclight/sky.hpp"
+#include "common/colour.hpp"
 
 namespace aclight {
 
-namespace {
-
-// RGBColor::SetColor32 (spec §0.2): float(c · float(1/255)), then the brightness product stored
-// as float. The pre-multiplied form DESIGN.md "Names" keeps for compatibility.
-Vec3 premultiply(Color8 c, float bright) {
-  const auto ch = [bright](std::uint8_t v) {
-    const float unit =
-        static_cast<float>(static_cast<double>(v) * static_cast<double>(kByteToFloat));
-    return static_cast<float>(static_cast<double>(unit) * static_cast<double>(bright));
-  };
-  return Vec3{ch(c.r), ch(c.g), ch(c.b)};
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void set_snapshot_lighting(AtmosphereSnapshot& s, float ambient_level_raw,
                            const LightingState& lighting) {
   s.ambient_level_raw = ambient_level_raw;
   s.amb_bright = lighting.ambient_level;
   s.amb_color_raw = lighting.ambient_color;
-  s.ambient_color = premultiply(lighting.ambient_color, lighting.ambient_level);
+  s.ambient_color = detail::scale_color(lighting.ambient_color, lighting.ambient_level);
   s.sun = lighting.sun;
   // |S| as retail recovers it (spec §3.4 item 4): sqrt(z² + y² + x²) in double, stored as float.
   const double x = lighting.sun.x, y = lighting.sun.y, z = lighting.sun.z;
   s.dir_bright = static_cast<float>(std::sqrt(z * z + y * y + x * x));
   s.dir_color_raw = lighting.sun_color;
-  s.sun_color = premultiply(lighting.sun_color, s.dir_bright);
+  s.sun_color = detail::scale_color(lighting.sun_color, s.dir_bright);
   s.object_ambient_intensity = object_ambient_intensity(lighting.ambient_level, lighting.sun);
   s.object_ambient_color = lighting.ambient_color;
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "aclight/record_id.hpp"
 #include "aclight/synthetic.hpp"
 
 namespace aclight::embedded {
@@ -42,7 +43,10 @@ Result<Params> load_params() {
     const auto j = nlohmann::json::parse(text);
     Params p;
     const std::string first = j.at("first_block").get<std::string>();
-    const unsigned long id = std::stoul(first, nullptr, 16);
+    const std::optional<std::uint32_t> parsed = parse_record_id(first);
+    if (!parsed || *parsed > 0xFFFF)
+      throw std::runtime_error("first_block \"" + first + "\" is not 0xXXYY");
+    const std::uint32_t id = *parsed;
     p.area.block_x = static_cast<int>((id >> 8) & 0xFF);
     p.area.block_y = static_cast<int>(id & 0xFF);
     p.area.blocks = j.at("blocks").get<int>();

@@ -9,7 +9,7 @@
 #include "aclight/dat.hpp"
 #include "aclight/json.hpp"
 #include "aclight/synthetic.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "aclight/dat.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
@@ -30,7 +30,8 @@ struct Handmade {
   struct E {
     std::uint32_t id, offset, size;
   };
-  // A node in two chained blocks (one when it fits). `branches` fills from slot 0; other slots get `filler`.
+  // A node in two chained blocks (one when it fits). `branches` fills from slot 0; other slots get
+  // `filler`.
   std::uint32_t node(const std::vector<std::uint32_t>& branches, const std::vector<E>& entries,
                      std::uint32_t filler) {
     std::vector<std::uint8_t> n(pre_tod ? 62 * 4 + 4 + 61 * 12 : 1716, 0);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "aclight/dat.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {

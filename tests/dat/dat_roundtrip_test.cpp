@@ -5,7 +5,7 @@
 #include "aclight/dat.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/synthetic.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {

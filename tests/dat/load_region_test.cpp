@@ -6,7 +6,7 @@
 #include "aclight/json.hpp"
 #include "aclight/region.hpp"
 #include "aclight/synthetic.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace aclight {
@@ -53,6 +54,29 @@ TEST_F(ImageDiffTest, PngRoundTripThroughFiles) {
   EXPECT_EQ(back->width, 3);
   EXPECT_EQ(back->height, 2);
   EXPECT_EQ(back->rgba, img.rgba);
+}
+
+// Two threads writing the same PNG path (write_png_rgba goes through write_file_atomic): every
+// write succeeds and the file always reads back as one of the two images, whole.
+TEST_F(ImageDiffTest, ConcurrentPngWritersNeverMix) {
+  const RgbaImage a = uniform(256, 256, 10, 20, 30), b = uniform(256, 255, 200, 100, 50);
+  const std::string file = path("shared.png");
+  std::vector<Status> results_a, results_b;
+  auto writer = [&](const RgbaImage& img, std::vector<Status>& results) {
+    for (int i = 0; i < 20; ++i) results.push_back(write_png_rgba(file, img));
+  };
+  std::thread ta(writer, std::cref(a), std::ref(results_a));
+  std::thread tb(writer, std::cref(b), std::ref(results_b));
+  ta.join();
+  tb.join();
+  for (const Status& s : results_a) EXPECT_TRUE(s.ok()) << s.error().message;
+  for (const Status& s : results_b) EXPECT_TRUE(s.ok()) << s.error().message;
+  auto back = read_png_rgba(file);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_TRUE(back->rgba == a.rgba || back->rgba == b.rgba);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary file left beside it
 }
 
 TEST_F(ImageDiffTest, GreyPngIsExpandedToRgba) {

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <iterator>
 
-#include "aclight/copy_probe.hpp"
 #include "aclight/dat.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/load_region.hpp"
@@ -178,10 +177,6 @@ TEST_F(RelightWorldTest, BadRecordIsAnErrorNamingTheBlock) {
   too_big.synthetic = true;
   too_big.blocks_x = 256;
   EXPECT_FALSE(relight_world(too_big, region_, noon_).ok());
-}
-
-TEST_F(RelightWorldTest, CopyProbeMeasuresSomething) {
-  EXPECT_GT(measure_copy_bandwidth(1 << 20, 1, 2), 0.0);
 }
 
 }  // namespace

@@ -7,13 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "aclight/calendar.hpp"
+#include "aclight/file_io.hpp"
 #include "aclight/load_region.hpp"
 #include "aclight/sky.hpp"
 #include "command.hpp"
@@ -372,20 +372,22 @@ int run_curves(const CurvesArgs& args) {
        "day fraction t   (shaded: night hours; dotted: keyframes)", 13, 0.5);
 
   cairo_destroy(cr);
-  // Write to a temporary file and rename it into place (DESIGN.md "Errors").
-  const std::filesystem::path out(args.output);
-  const std::filesystem::path tmp = out.string() + ".tmp";
-  const cairo_status_t st = cairo_surface_write_to_png(surface, tmp.c_str());
+  // Encoded in memory, then written with the library's atomic writer (aclight/file_io.hpp).
+  std::vector<std::uint8_t> png;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(
+      surface,
+      [](void* closure, const unsigned char* data, unsigned int length) {
+        auto* bytes = static_cast<std::vector<std::uint8_t>*>(closure);
+        bytes->insert(bytes->end(), data, data + length);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &png);
   cairo_surface_destroy(surface);
   if (st != CAIRO_STATUS_SUCCESS) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
     return fail(
         Error{ErrorCode::kIo, args.output + ": cannot write PNG: " + cairo_status_to_string(st)});
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, out, ec);
-  if (ec) return fail(Error{ErrorCode::kIo, args.output + ": cannot rename: " + ec.message()});
+  if (Status written = write_file_atomic(args.output, png); !written) return fail(written.error());
   std::cerr << "wrote " << args.output << " (" << W << "x" << H << ", day group " << group_index
             << " \"" << group.name << "\")\n";
   return 0;

@@ -4,8 +4,8 @@
 
 #include "aclight/dat.hpp"
 #include "aclight/file_io.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
-#include "dat_args.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -15,7 +15,7 @@ struct Args {
 };
 
 int run(const Args& a) {
-  auto id = aclight::cli::parse_record_id(a.id);
+  auto id = aclight::parse_record_id(a.id);
   if (!id) {
     std::cerr << "aclight: extract: ID \"" << a.id
               << "\" is not a 32-bit hex (0x...) or decimal id\n";
@@ -30,7 +30,7 @@ int run(const Args& a) {
   aclight::Status s = aclight::write_file_atomic(a.out, *bytes);
   if (!s) return aclight::cli::fail(s.error());
   std::cerr << "aclight: wrote " << bytes->size() << " bytes of record "
-            << aclight::cli::hex_id(*id) << " to " << a.out << "\n";
+            << aclight::format_record_id(*id) << " to " << a.out << "\n";
   return 0;
 }
 

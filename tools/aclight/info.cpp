@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "aclight/dat.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
-#include "dat_args.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -66,7 +66,7 @@ int run(const Args& a) {
             << "  versions        engine " << h.engine_version << ", game " << h.game_version
             << ", minor " << h.minor_version << "\n"
             << "  free blocks     " << h.free_count << "\n"
-            << "  root node       " << aclight::cli::hex_id(static_cast<std::uint32_t>(h.root))
+            << "  root node       " << aclight::format_record_id(static_cast<std::uint32_t>(h.root))
             << "\n"
             << "  records         " << entries->size() << " (" << compressed << " compressed, "
             << stored << " bytes stored)\n"

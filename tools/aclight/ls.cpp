@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "aclight/dat.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
-#include "dat_args.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -35,8 +35,9 @@ int run(const Args& a) {
                     first ? "" : ",", e.id, e.size, e.compressed() ? "true" : "false", e.date,
                     e.iteration, static_cast<unsigned>(e.version()));
     } else {
-      std::snprintf(line, sizeof line, "0x%08X %10u %s date %d iteration %d\n", e.id, e.size,
-                    e.compressed() ? "z" : "-", e.date, e.iteration);
+      std::snprintf(line, sizeof line, "%s %10u %s date %d iteration %d\n",
+                    aclight::format_record_id(e.id).c_str(), e.size, e.compressed() ? "z" : "-",
+                    e.date, e.iteration);
     }
     out += line;
     first = false;

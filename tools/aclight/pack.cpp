@@ -5,8 +5,8 @@
 
 #include "aclight/dat.hpp"
 #include "aclight/file_io.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
-#include "dat_args.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -34,7 +34,7 @@ int run(const Args& a) {
       std::cerr << "aclight: pack: \"" << item << "\" is not ID:FILE\n";
       return 2;
     }
-    auto id = aclight::cli::parse_record_id(item.substr(0, colon));
+    auto id = aclight::parse_record_id(item.substr(0, colon));
     if (!id) {
       std::cerr << "aclight: pack: \"" << item.substr(0, colon)
                 << "\" is not a 32-bit hex (0x...) or decimal id\n";

@@ -11,8 +11,8 @@
 #include "aclight/file_io.hpp"
 #include "aclight/json.hpp"
 #include "aclight/load_region.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
-#include "dat_args.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -25,8 +25,9 @@ struct Args {
 
 void summary(const aclight::Region& r) {
   const auto& g = r.game_time;
-  std::cout << "region " << aclight::cli::hex_id(r.id) << " \"" << aclight::cp1252_to_utf8(r.name)
-            << "\" number " << r.number << " version " << r.version << "\n"
+  std::cout << "region " << aclight::format_record_id(r.id) << " \""
+            << aclight::cp1252_to_utf8(r.name) << "\" number " << r.number << " version "
+            << r.version << "\n"
             << "  land defs   " << r.land_defs.num_block_width << " x "
             << r.land_defs.num_block_length << " blocks, square "
             << aclight::format_float_shortest(r.land_defs.square_length) << ", heights "
@@ -38,7 +39,7 @@ void summary(const aclight::Region& r) {
             << aclight::format_double_shortest(g.zero_time_of_year) << "\n"
             << "              " << g.times_of_day.size() << " hours, " << g.days_of_the_week.size()
             << " week days, " << g.seasons.size() << " seasons\n"
-            << "  parts mask  " << aclight::cli::hex_id(r.parts_mask) << "\n";
+            << "  parts mask  " << aclight::format_record_id(r.parts_mask) << "\n";
   if (r.sky) {
     std::cout << "  sky         tick " << aclight::format_double_shortest(r.sky->tick_size)
               << " s, light tick " << aclight::format_double_shortest(r.sky->light_tick_size)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "aclight/load_region.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
 #include "moment.hpp"
 #include "sky_json.hpp"
@@ -60,9 +61,9 @@ int run_sky(const SkyArgs& args) {
   for (std::size_t i = 0; i < s.sky_objects.size(); ++i) {
     const SkyObjectState& o = s.sky_objects[i];
     char buf[160];
-    std::snprintf(buf, sizeof buf, "    [%zu] gfx 0x%08X %-7s rotation %s heading %s\n", i,
-                  o.gfx_id, o.gfx_id ? "visible" : "hidden", f(o.rotation).c_str(),
-                  f(o.heading).c_str());
+    std::snprintf(buf, sizeof buf, "    [%zu] gfx %s %-7s rotation %s heading %s\n", i,
+                  format_record_id(o.gfx_id).c_str(), o.gfx_id ? "visible" : "hidden",
+                  f(o.rotation).c_str(), f(o.heading).c_str());
     std::cout << buf;
   }
   return 0;

@@ -1,12 +1,16 @@
-// Test helper: a fresh directory under the build tree, removed afterwards.
+// Test helper: a fresh directory under the build tree for the running test, removed afterwards
+// (every test tree uses this one; ctest may run tests in parallel, so each test has its own).
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "common/bytes.hpp"
 
 namespace aclight::test {
 
@@ -20,7 +24,19 @@ class TempDir {
     std::filesystem::create_directories(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
   std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const std::filesystem::path& path() const { return path_; }
+  // The names of the files in the directory, sorted.
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(path_)) {
+      out.push_back(e.path().filename().string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
 
  private:
   std::filesystem::path path_;
@@ -36,11 +52,12 @@ inline std::vector<std::uint8_t> read_bytes(const std::string& path) {
   return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
 }
 
+// Patching hand-made files at an offset (common/bytes.hpp does the little-endian work).
 inline void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+  detail::store_u32_le(b.data() + at, v);
 }
 inline std::uint32_t get_u32(const std::vector<std::uint8_t>& b, std::size_t at) {
-  return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (std::uint32_t{b[at + 3]} << 24);
+  return detail::load_u32_le(b.data() + at);
 }
 
 }  // namespace aclight::test
