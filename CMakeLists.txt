@@ -73,6 +73,7 @@ endif()
 if(ACLIGHT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the module graph and reference scripts
   include(GoogleTest)
   # aclight_add_test(NAME src...): one GoogleTest executable per area, cases registered in CTest.
   function(aclight_add_test name)

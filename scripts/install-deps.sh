@@ -12,6 +12,7 @@ packages=(
   libpng-dev libcairo2-dev fonts-dejavu-core
   libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL on llvmpipe
   glslang-tools                      # glslangValidator checks every shader
+  python3                            # the module-graph check and the terrain reference (ctest)
 )
 
 missing=()

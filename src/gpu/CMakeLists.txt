@@ -1,7 +1,4 @@
-# The uniform block is plain data: part of the core library, usable without GL.
-target_sources(aclight PRIVATE ubo.cpp)
-
-# aclight_gl: the headless EGL/OpenGL renderer (issue 5).
+# aclight_gl: the headless EGL/OpenGL renderer (docs/gpu.md).
 if(ACLIGHT_BUILD_GL)
   find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

@@ -1,4 +1,3 @@
-aclight_add_test(test_ubo ubo_test.cpp)
 
 if(TARGET aclight_gl)
   # GL tests: real OpenGL on llvmpipe through EGL (they skip only when no EGL device exists).

@@ -1,0 +1,1 @@
+aclight_add_test(test_ubo ubo_test.cpp)
