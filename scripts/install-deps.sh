@@ -13,6 +13,7 @@ packages=(
   libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL on llvmpipe
   glslang-tools                      # glslangValidator checks every shader
   mono-mcs mono-runtime              # the C# binding test (tests/csharp): mcs and mono
+  python3                            # the module-graph check and the terrain reference (ctest)
 )
 
 missing=()
