@@ -13,6 +13,7 @@ namespace aclight {
 namespace {
 
 using lighting_detail::byte_to_float;
+using lighting_detail::quantise_ambient;
 
 constexpr float kEpsilon = 0.00019999999f;  // F_EPSILON, float 0.0002 (spec §0.1 table)
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -40,14 +41,6 @@ Vec3 normalised(Vec3 s, double len) {
   if (!(len >= kEpsilon)) return Vec3{};
   return Vec3{static_cast<float>(d(s.x) / len), static_cast<float>(d(s.y) / len),
               static_cast<float>(d(s.z) / len)};
-}
-
-// D3DRS_AMBIENT quantisation (spec §5.3 item 1.2): 255 if v >= 1; trunc(v·255 + 0.5), i.e.
-// round half up, if 0 < v < 1; 0 otherwise (NaN included). Evaluated in double (x87).
-std::uint8_t quantise_ambient(float v) {
-  if (v >= 1.0f) return 255;
-  if (v > 0.0f) return static_cast<std::uint8_t>(static_cast<int>(d(v) * 255.0 + 0.5));
-  return 0;
 }
 
 // spec §4.9 step 3: ar = A.R·f255 kept in double, ag, ab rounded to float; AR = L·ar,

@@ -1,0 +1,26 @@
+# Interior lighting (issue 12): lights and frames, the static-light bake (scalar reference, SIMD
+# kernels, batches), light lists and hardware slots, the object-sun cache, D3D fixed-function
+# lighting and its uniform block. docs/interior.md.
+target_sources(aclight PRIVATE
+  local_frame.cpp
+  static_light.cpp
+  bake_reference.cpp
+  bake_kernels.cpp
+  bake_batch.cpp
+  light_list.cpp
+  light_slots.cpp
+  light_selection.cpp
+  light_device.cpp
+  sun_cache.cpp
+  world_ambient.cpp
+  hardware_light.cpp
+  materials.cpp
+  hardware_lighting_ubo.cpp
+  d3d_vertex_lighting.cpp)
+
+if(ACLIGHT_BUILD_FUZZ)
+  # As for the lighting kernels (src/lighting/CMakeLists.txt): no fuzz target bakes, and clang's
+  # UBSan over Highway's per-target code is slow to build; the asan preset tests it under both.
+  set_source_files_properties(bake_kernels.cpp TARGET_DIRECTORY aclight
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
+endif()
