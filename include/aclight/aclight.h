@@ -6,6 +6,8 @@
  *    message from aclight_last_error() on the same thread.
  *  - A NULL pointer where an object is required is an ACLIGHT_ERROR, never a crash.
  *  - Objects (aclight_region, aclight_clock) are opaque; close/destroy accept NULL.
+ *  - aclight_bake_static_lights returns int (ACLIGHT_OK or ACLIGHT_ERROR), the others
+ *    aclight_status.
  *  - An object may be used from several threads only if no call on it mutates it at the same time:
  *    regions are read-only after open; a clock is mutated by aclight_clock_advance and the setters.
  */
@@ -147,6 +149,60 @@ ACLIGHT_API size_t aclight_ubo_size(void);
  * aclight_ubo_size()), ready for glBufferSubData. */
 ACLIGHT_API aclight_status aclight_ubo_bytes(const aclight_lighting* lighting, aclight_model model,
                                              aclight_ubo_layout layout, void* out, size_t capacity);
+
+/* ---- Interior lighting: the static-light bake and D3D-style object lighting (docs/interior.md)
+ * ---- */
+
+/* A light in the frame of the mesh it lights. type: 0 point, 1 directional, 2 spot (ignored by
+ * the bake; a spot light on objects). */
+typedef struct aclight_static_light {
+  int type;           /* 0 point, 1 directional, 2 spot (ignored by the bake) */
+  float position[3];  /* point: in the mesh's local frame */
+  float direction[3]; /* directional: toward the light, local frame */
+  float color[3];     /* 0..1 */
+  float intensity, falloff, cone_angle;
+} aclight_static_light;
+
+/* The static-light bake of env-cell walls, bit-identical to retail (docs/interior.md "The
+ * static-light bake"): positions and normals hold vertex_count·3 floats (x y z per vertex, the
+ * mesh's local frame), lights light_count records. Writes 4 bytes (r, g, b, 255) per vertex.
+ * Returns ACLIGHT_OK or an error. vertex_count 0 is allowed (pointers may then be NULL); lights
+ * may be NULL when light_count is 0 (every vertex is then black). */
+ACLIGHT_API int aclight_bake_static_lights(const float* positions, const float* normals,
+                                           size_t vertex_count, const aclight_static_light* lights,
+                                           size_t light_count, uint8_t* out_rgba);
+
+/* The D3DRS_AMBIENT bytes of SmartBox::SetWorldAmbientLight(intensity, argb) (argb as
+ * 0xAARRGGBB): red_only != 0 scales only red, as the decompile reads; 0 scales all three
+ * channels. An enclosed cell is intensity 0.2, argb 0xFFFFFFFF: (51, 255, 255) or (51, 51, 51).
+ * Writes 3 bytes r, g, b. */
+ACLIGHT_API aclight_status aclight_world_ambient(float intensity, uint32_t argb, int red_only,
+                                                 uint8_t* out_rgb);
+
+/* The D3D material after the colour sources are resolved. NULL where a material is asked for:
+ * diffuse = ambient = 1, emissive 0 (an ordinary object). */
+typedef struct aclight_d3d_material {
+  float diffuse[3];  /* Md */
+  float ambient[3];  /* Ma */
+  float emissive[3]; /* Me (a luminosity); replaced per vertex by baked_rgba when given */
+} aclight_d3d_material;
+
+/* D3D9 fixed-function vertex lighting as retail lights objects (and cells) indoors
+ * (docs/interior.md "Hardware lights"): colour = clamp01(Me + Ma·ambient + sum of Md·Ld·
+ * max(0, N·L)·atten). Each light becomes the D3D light retail configures from it (colour
+ * quantised to bytes, diffuse colour × intensity, point and spot: range falloff × 1.5 and
+ * attenuation 1/d; spot: a hard cone of cone_angle radians; directional: the D3D Direction is
+ * `direction` as given, the way the light travels, which read literally is the opposite of
+ * the bake's sense, see the docs). Only the first 8 lights are used, as the 8 hardware slots
+ * drop the rest. positions and normals: vertex_count·3 floats in the lights' frame;
+ * ambient_rgb: the 3 D3DRS_AMBIENT bytes (aclight_world_ambient); material: NULL for an
+ * ordinary object; baked_rgba: NULL, or vertex_count·4 bytes of baked colours (an env cell:
+ * each is that vertex's emissive). Writes vertex_count·3 floats r g b. Float arithmetic as the
+ * GPU does it: not bit-reproducible across drivers (docs/interior.md "Tolerance"). */
+ACLIGHT_API aclight_status aclight_d3d_light_vertices(
+    const float* positions, const float* normals, size_t vertex_count,
+    const aclight_static_light* lights, size_t light_count, const uint8_t* ambient_rgb,
+    const aclight_d3d_material* material, const uint8_t* baked_rgba, float* out_rgb);
 
 #ifdef __cplusplus
 } /* extern "C" */

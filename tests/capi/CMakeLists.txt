@@ -14,3 +14,13 @@ add_test(NAME capi_c_shared COMMAND test_capi_c_shared ${CMAKE_CURRENT_BINARY_DI
 add_executable(test_capi_header_cxx capi_header_cxx.cpp)
 target_link_libraries(test_capi_header_cxx PRIVATE aclight)
 add_test(NAME capi_header_cxx COMMAND test_capi_header_cxx)
+# The interior-lighting functions from C, static and shared.
+add_executable(test_capi_interior_c capi_interior_test.c)
+target_compile_options(test_capi_interior_c PRIVATE -Wall -Wextra -Wpedantic -Werror=implicit-function-declaration)
+target_link_libraries(test_capi_interior_c PRIVATE aclight)
+set_target_properties(test_capi_interior_c PROPERTIES LINKER_LANGUAGE CXX)
+add_test(NAME capi_interior_c COMMAND test_capi_interior_c)
+add_executable(test_capi_interior_c_shared capi_interior_test.c)
+target_compile_options(test_capi_interior_c_shared PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(test_capi_interior_c_shared PRIVATE aclight_shared)
+add_test(NAME capi_interior_c_shared COMMAND test_capi_interior_c_shared)
