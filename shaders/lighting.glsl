@@ -10,6 +10,8 @@
 //   ACLIGHT_TRUNCATE_BYTES  retail terrain: truncate to bytes before interpolation (spec §4.10)
 //   ACLIGHT_PER_PIXEL       legacy-mesh: the formula runs in the fragment shader
 //   ACLIGHT_UBO_LAYOUT_A    the block is Layout A (ambient × cell_ambient.w in the shader)
+// lights[0] is the sun; lights[1..7] are reserved and not read. Indoors retail lights objects
+// and cells with D3D hardware lights instead: d3d_lighting.glsl and interior.vert (issue 12).
 
 struct AclLight {
   vec4 dir_and_range;        // directional: toward the light, range 0; point: position, range
@@ -35,37 +37,14 @@ vec3 acl_ambient() {
 #endif
 }
 
-int acl_light_count() {
-#ifdef ACLIGHT_UBO_LAYOUT_A
-  return light_count;
-#else
-  return int(cell_ambient.w);
-#endif
-}
-
-// The lit colour of a surface with normal n at world position p (float, before bytes).
+// The lit colour of a surface with normal n (float, before bytes). p, the world position, is
+// not used by the sun-and-ambient formula.
 vec3 acl_light(vec3 n, vec3 p) {
   vec3 s = lights[0].dir_and_range.xyz;
   float yz = n.y * s.y + n.z * s.z;
   float dt = n.x * s.x + yz;
   float d = dt > ndotl_floor ? dt : ndotl_floor;
   vec3 c = lights[0].color_and_intensity.rgb * d + acl_ambient();
-  // Further lights (indoor objects, spec §5.5–5.6): D3D point lights with attenuation 1/d
-  // inside their range, or extra directional lights. Not part of the retail outdoor path.
-  int count = acl_light_count();
-  for (int i = 1; i < count && i < 8; ++i) {
-    vec4 dr = lights[i].dir_and_range;
-    vec3 col = lights[i].color_and_intensity.rgb * lights[i].color_and_intensity.w;
-    if (dr.w > 0.0) {
-      vec3 l = dr.xyz - p;
-      float dist = length(l);
-      if (dist < dr.w && dist > 0.0) {
-        c += col * (max(0.0, dot(n, l / dist)) / dist);
-      }
-    } else {
-      c += col * max(0.0, dot(n, normalize(dr.xyz)));
-    }
-  }
   c.r = c.r < ceiling ? c.r : ceiling;
   c.g = c.g < ceiling ? c.g : ceiling;
   c.b = c.b < ceiling ? c.b : ceiling;

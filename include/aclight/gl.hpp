@@ -62,6 +62,10 @@ struct Camera {
   // A perspective view from the south-west, above the terrain, looking at its centre, with the
   // retail vertical field of view 67.5° (spec §5.1).
   static Camera perspective_view(const TerrainScene& scene, float aspect);
+  // A perspective camera at `eye` looking at `target` (AC axes, z up) with vertical field of
+  // view `fov_y_degrees` (retail: 67.5) and planes at z_near, z_far.
+  static Camera look_at(Vec3 eye, Vec3 target, float fov_y_degrees, float aspect,
+                        float z_near = 0.1f, float z_far = 4000.0f);
 };
 
 enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
@@ -89,9 +93,11 @@ class GlContext {
   std::unique_ptr<Impl> impl_;
 };
 
-enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky };
+// kInterior: env cells and objects indoors, D3D hardware lights (interior.vert, issue 12).
+enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky, kInterior };
 std::span<const ProgramKind> all_program_kinds();
-std::string_view program_name(ProgramKind kind);  // "terrain", "mesh", "mesh_instanced", "sky"
+std::string_view program_name(ProgramKind kind);  // "terrain", "mesh", "mesh_instanced", "sky",
+                                                  // "interior"
 
 // Compile-time variants of a program (the defines of shaders/lighting.glsl).
 struct ShaderVariant {

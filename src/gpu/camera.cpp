@@ -24,7 +24,7 @@ Vec3 normalize(Vec3 v) {
   return Vec3{v.x / l, v.y / l, v.z / l};
 }
 
-Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up) {
+Mat4 look_at_matrix(Vec3 eye, Vec3 target, Vec3 up) {
   const Vec3 f = normalize(sub(target, eye));
   const Vec3 s = normalize(cross(f, up));
   const Vec3 u = cross(s, f);
@@ -95,11 +95,22 @@ Camera Camera::perspective_view(const TerrainScene& scene, float aspect) {
   const Vec3 target{b.min.x + 0.7f * w, b.min.y + 0.7f * h, b.min.z + 0.25f * (b.max.z - b.min.z)};
   const Vec3 eye{b.min.x + 0.15f * w, b.min.y + 0.15f * h, b.max.z + 25.0f + 0.01f * size};
   Camera c;
-  c.view = look_at(eye, target, Vec3{0.0f, 0.0f, 1.0f});
+  c.view = look_at_matrix(eye, target, Vec3{0.0f, 0.0f, 1.0f});
   c.eye = eye;
   // Retail: D3DXMatrixPerspectiveFovLH(1.1781294 rad = 67.5°, aspect, 0.1, 4000) (spec §5.1). The
   // near plane is moved to 1.0 for depth precision; the far plane grows with large scenes.
   c.proj = perspective_matrix(1.1781294, aspect, 1.0, std::max(4000.0, 4.0 * size));
+  c.perspective = true;
+  return c;
+}
+
+Camera Camera::look_at(Vec3 eye, Vec3 target, float fov_y_degrees, float aspect, float z_near,
+                       float z_far) {
+  Camera c;
+  c.view = look_at_matrix(eye, target, Vec3{0.0f, 0.0f, 1.0f});
+  c.eye = eye;
+  c.proj = perspective_matrix(static_cast<double>(fov_y_degrees) * 0.0174532925199433, aspect,
+                              z_near, z_far);
   c.perspective = true;
   return c;
 }

@@ -23,6 +23,9 @@ Result<CapturedLighting> capture_vertex_lighting(GlContext&, ProgramKind kind,
                                                  std::span<const Vec3> normals) {
   if (kind == ProgramKind::kSky)
     return Error{ErrorCode::kUnsupported, "the sky program lights no vertices"};
+  if (kind == ProgramKind::kInterior)
+    return Error{ErrorCode::kUnsupported,
+                 "the interior program reads HardwareLighting: use capture_d3d_lighting"};
   static const char* const kVaryings[] = {"v_lit", "v_bytes"};
   auto program = gl_detail::build_program(kind, variant, kVaryings);
   if (!program) return program.error();

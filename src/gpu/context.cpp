@@ -2,6 +2,7 @@
 // needs no display server and no GPU (llvmpipe renders on the CPU); no window surface is
 // created, so every draw goes to a framebuffer object.
 #include <cstring>
+#include <vector>
 
 #include "gpu/gl_internal.hpp"
 
@@ -128,6 +129,24 @@ Status Framebuffer::create(int w, int h) {
     return gl_error("framebuffer " + std::to_string(w) + "x" + std::to_string(h) + " incomplete");
   }
   return {};
+}
+
+RgbaImage read_framebuffer(const Framebuffer& fb) {
+  RgbaImage img;
+  img.width = fb.width;
+  img.height = fb.height;
+  const std::size_t row = static_cast<std::size_t>(img.width) * 4;
+  img.rgba.resize(row * static_cast<std::size_t>(img.height));
+  std::vector<std::uint8_t> raw(img.rgba.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+  // GL rows go bottom to top; images go top to bottom.
+  for (int y = 0; y < img.height; ++y) {
+    std::memcpy(&img.rgba[static_cast<std::size_t>(y) * row],
+                &raw[static_cast<std::size_t>(img.height - 1 - y) * row], row);
+  }
+  return img;
 }
 
 void Framebuffer::destroy() {

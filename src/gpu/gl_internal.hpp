@@ -26,7 +26,7 @@ Error gl_error(const std::string& what);
 // Compiles and links kind/variant, with optional transform-feedback varyings (interleaved).
 Result<GLuint> build_program(ProgramKind kind, const ShaderVariant& variant,
                              std::span<const char* const> feedback_varyings = {});
-// Binds the program's SceneLighting block to binding point 0.
+// Binds the program's SceneLighting block to binding point 0 and HardwareLighting to 1.
 void bind_lighting_block(GLuint program);
 
 // A colour framebuffer with depth, width × height.
@@ -36,6 +36,8 @@ struct Framebuffer {
   Status create(int w, int h);
   void destroy();
 };
+// The framebuffer's colour attachment as an image, rows top to bottom.
+RgbaImage read_framebuffer(const Framebuffer& fb);
 
 }  // namespace gl_detail
 }  // namespace aclight

@@ -21,6 +21,9 @@ ACLIGHT_SHADER(shader_mesh_instanced_vert)
 ACLIGHT_SHADER(shader_mesh_instanced_frag)
 ACLIGHT_SHADER(shader_sky_vert)
 ACLIGHT_SHADER(shader_sky_frag)
+ACLIGHT_SHADER(shader_d3d_lighting_glsl)
+ACLIGHT_SHADER(shader_interior_vert)
+ACLIGHT_SHADER(shader_interior_frag)
 #undef ACLIGHT_SHADER
 }  // namespace aclight::embedded
 
@@ -50,6 +53,9 @@ const EmbeddedFile kFiles[] = {
     ACLIGHT_FILE("mesh_instanced.frag", shader_mesh_instanced_frag),
     ACLIGHT_FILE("sky.vert", shader_sky_vert),
     ACLIGHT_FILE("sky.frag", shader_sky_frag),
+    ACLIGHT_FILE("d3d_lighting.glsl", shader_d3d_lighting_glsl),
+    ACLIGHT_FILE("interior.vert", shader_interior_vert),
+    ACLIGHT_FILE("interior.frag", shader_interior_frag),
 };
 #undef ACLIGHT_FILE
 
@@ -95,7 +101,8 @@ Status splice(std::string_view name, std::set<std::string>& seen, std::string& o
 
 std::span<const ProgramKind> all_program_kinds() {
   static constexpr ProgramKind kAll[] = {ProgramKind::kTerrain, ProgramKind::kMesh,
-                                         ProgramKind::kMeshInstanced, ProgramKind::kSky};
+                                         ProgramKind::kMeshInstanced, ProgramKind::kSky,
+                                         ProgramKind::kInterior};
   return kAll;
 }
 
@@ -109,6 +116,8 @@ std::string_view program_name(ProgramKind kind) {
       return "mesh_instanced";
     case ProgramKind::kSky:
       return "sky";
+    case ProgramKind::kInterior:
+      return "interior";
   }
   return "terrain";
 }
@@ -215,6 +224,9 @@ Result<GLuint> build_program(ProgramKind kind, const ShaderVariant& variant,
 void bind_lighting_block(GLuint program) {
   const GLuint index = glGetUniformBlockIndex(program, "SceneLighting");
   if (index != GL_INVALID_INDEX) glUniformBlockBinding(program, index, 0);
+  // The hardware lights of interior.vert (d3d_lighting.glsl) at binding point 1.
+  const GLuint hw = glGetUniformBlockIndex(program, "HardwareLighting");
+  if (hw != GL_INVALID_INDEX) glUniformBlockBinding(program, hw, 1);
 }
 
 }  // namespace gl_detail

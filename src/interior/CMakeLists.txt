@@ -24,3 +24,9 @@ if(ACLIGHT_BUILD_FUZZ)
   set_source_files_properties(bake_kernels.cpp TARGET_DIRECTORY aclight
                               PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
 endif()
+
+# The interior program on the GPU (include/aclight/interior_gl.hpp), part of aclight_gl
+# (src/gpu, configured before this directory).
+if(TARGET aclight_gl)
+  target_sources(aclight_gl PRIVATE interior_renderer.cpp interior_capture.cpp)
+endif()

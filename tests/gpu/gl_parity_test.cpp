@@ -124,31 +124,27 @@ TEST(GlParityTests, OtherPresetsBitIdentical) {
 namespace aclight {
 namespace {
 
-TEST(GlParityTests, ExtraLightsAddDiffuse) {
-  // Slots 1.. (indoor objects): a directional light adds colour·intensity·max(0, N·L̂); a point
-  // light adds colour·intensity·max(0, N·L̂)/d inside its range (D3D attenuation (0, 1, 0)).
+TEST(GlParityTests, ReservedSlotsAreNotRead) {
+  // lights[1..7] of SceneLighting are reserved: indoor lights go through the interior program's
+  // HardwareLighting block (d3d_lighting.glsl). Filling them must not change the sun-and-ambient
+  // result, which stays bit-identical to light_vertex.
   ACLIGHT_REQUIRE_GL(ctx);
-  SceneLightingUbo u;
-  u.cell_ambient = Std140Vec4{0.1f, 0.1f, 0.1f, 3.0f};             // Layout B: three lights
-  u.lights[0].dir_and_range = Std140Vec4{0.0f, 0.0f, 0.0f, 0.0f};  // a sun of no length
-  u.lights[0].color_and_intensity = Std140Vec4{1.0f, 1.0f, 1.0f, 1.0f};
-  u.lights[1].dir_and_range = Std140Vec4{0.0f, 0.0f, 2.0f, 0.0f};  // straight up, directional
+  FrameLighting f;
+  f.sun = Vec3{0.0f, 0.6f, 0.8f};
+  f.sun_rgb = Vec3{0.5f, 0.4f, 0.3f};
+  f.ambient_rgb = Vec3{0.1f, 0.1f, 0.1f};
+  SceneLightingUbo u = SceneLightingUbo::from_frame(
+      f, LightingState{}, LightingModel::preset(LightingModelKind::kRetailObject), FogState{});
+  u.cell_ambient.w = 3.0f;  // as if three lights were active
+  u.lights[1].dir_and_range = Std140Vec4{0.0f, 0.0f, 2.0f, 0.0f};
   u.lights[1].color_and_intensity = Std140Vec4{0.25f, 0.0f, 0.0f, 2.0f};
-  u.lights[2].dir_and_range = Std140Vec4{0.0f, 0.0f, 4.0f, 10.0f};  // 4 above the origin, range 10
+  u.lights[2].dir_and_range = Std140Vec4{0.0f, 0.0f, 4.0f, 10.0f};
   u.lights[2].color_and_intensity = Std140Vec4{0.0f, 1.0f, 0.0f, 1.0f};
-  u.ndotl_floor = 0.0f;
-  u.ceiling = 1.0f;
   const std::vector<Vec3> normals = {Vec3{0, 0, 1}, Vec3{0, 0, -1}, Vec3{1, 0, 0}};
   auto got = capture_vertex_lighting(*ctx, ProgramKind::kMesh, ShaderVariant{}, u, normals);
   ASSERT_TRUE(got.ok()) << got.error().message;
-  // Up: red 0.1 + 0.5·1, green 0.1 + 1·1/4, blue 0.1.
-  EXPECT_FLOAT_EQ(got->lit[0].r, 0.6f);
-  EXPECT_FLOAT_EQ(got->lit[0].g, 0.35f);
-  EXPECT_FLOAT_EQ(got->lit[0].b, 0.1f);
-  // Down and sideways: facing away from both, ambient only.
-  for (int i : {1, 2}) {
-    EXPECT_FLOAT_EQ(got->lit[i].r, 0.1f) << i;
-    EXPECT_FLOAT_EQ(got->lit[i].g, 0.1f) << i;
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    EXPECT_EQ(got->lit[i], light_vertex(f, normals[i])) << i;
   }
 }
 
