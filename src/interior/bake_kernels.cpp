@@ -1,14 +1,19 @@
-// The static-light bake, SIMD: Google Highway over double lanes, compiled once per x86 target
-// (foreach_target.h) and chosen at run time. Each lane computes exactly bake_vertex
-// (bake_reference.cpp): the same double operations in the same order, each float store done as
-// a round trip through float (cvtpd2ps then cvtps2pd, round to nearest), Mul then Add (never
-// MulAdd; the build has -ffp-contract=off), compare-and-select for the branches and the
-// per-light min, so every target gives the reference's bits. Vertices are read 3 floats at a
-// time into aligned double buffers (a partial last block repeats a valid vertex and drops its
-// lanes); the bytes are made by to_byte from the float accumulators.
+// The static-light bake, SIMD: Google Highway, compiled once per x86 target (foreach_target.h)
+// and chosen at run time. Each lane computes exactly bake_vertex (bake_reference.cpp): the same
+// operations in the same order on double lanes, each float store done as a round trip through
+// float (cvtpd2ps, round to nearest, then cvtps2pd), except where the reference's double
+// operation on floats rounds exactly like the float operation (the difference L − V and the
+// square root of dist²), which run on float lanes. Mul then Add, never MulAdd (the build has
+// -ffp-contract=off); compare-and-select for the branches and the per-light min. So every
+// target gives the reference's bits. Vertices are read 3 floats at a time (LoadInterleaved3; a
+// partial last block repeats a valid vertex and drops its lanes); the bytes are to_byte's,
+// computed on the lanes.
 #include <cstring>
 
 #include "interior/bake_detail.hpp"
+
+static_assert(sizeof(aclight::Vec3) == 3 * sizeof(float), "positions are read as 3 floats each");
+static_assert(sizeof(aclight::Rgba8) == 4, "bytes are written as one uint32 per vertex");
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "interior/bake_kernels.cpp"
@@ -27,21 +32,39 @@ using VD = hn::Vec<DD>;
 using MD = hn::Mask<DD>;
 constexpr std::size_t kMaxLanes = HWY_LANES(double);
 
-// Rounds each lane to float and back: the x87 store to a float variable. On x86 cvtpd2ps
-// rounds to nearest and overflows to ±inf exactly as the scalar cast does; Highway's emulated
-// targets saturate instead, so there the lanes go through the scalar cast.
-HWY_INLINE VD to_f32(VD v) {
+using VF = hn::Vec<DF>;
+
+// Rounds each lane to float: the x87 store to a float variable. On x86 cvtpd2ps rounds to
+// nearest and overflows to ±inf exactly as the scalar cast does; Highway's emulated targets
+// saturate instead, so there the lanes go through the scalar cast.
+HWY_INLINE VF demote(VD v) {
 #if HWY_ARCH_X86 && HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128
-  return hn::PromoteTo(DD(), hn::DemoteTo(DF(), v));
+  return hn::DemoteTo(DF(), v);
 #else
   const DD d;
-  HWY_ALIGN double buf[kMaxLanes];
-  hn::Store(v, d, buf);
-  for (std::size_t i = 0; i < hn::Lanes(d); ++i) {
-    buf[i] = static_cast<double>(static_cast<float>(buf[i]));
-  }
-  return hn::Load(d, buf);
+  HWY_ALIGN double in[kMaxLanes];
+  HWY_ALIGN float out[kMaxLanes];
+  hn::Store(v, d, in);
+  for (std::size_t i = 0; i < hn::Lanes(d); ++i) out[i] = static_cast<float>(in[i]);
+  return hn::Load(DF(), out);
 #endif
+}
+HWY_INLINE VD promote(VF v) {
+  return hn::PromoteTo(DD(), v);
+}
+HWY_INLINE VD to_f32(VD v) {
+  return promote(demote(v));
+}
+
+using DI = hn::Rebind<std::int32_t, DD>;
+using VI = hn::Vec<DI>;
+
+// to_byte of a lane holding a float: clamp (NaN → 0), times 255 (exact), truncate.
+HWY_INLINE VI byte_of(VD c) {
+  const DD d;
+  c = hn::IfThenElse(hn::Gt(c, hn::Zero(d)), c, hn::Zero(d));
+  c = hn::IfThenElse(hn::Lt(c, hn::Set(d, 1.0)), c, hn::Set(d, 1.0));
+  return hn::DemoteTo(DI(), hn::Mul(c, hn::Set(d, 255.0)));
 }
 
 HWY_INLINE VD min_of(VD a, VD b) {  // a < b ? a : b (the reference's rule, NaN a → b)
@@ -70,16 +93,22 @@ HWY_INLINE VD channel(MD lit, VD w, VD col, VD acc) {
   return hn::IfThenElse(lit, to_f32(hn::Add(acc, m)), acc);
 }
 
-HWY_INLINE void point(const BakeLight& l, VD px, VD py, VD pz, VD nx, VD ny, VD nz, Acc& acc) {
+// Positions arrive as floats: D = f(L − V) is one float subtraction per component (the
+// double difference rounded to float is the float difference), and dist = f(sqrt(dist²)) is
+// one float square root of the float dist² (both correctly rounded), so both run on float
+// lanes and only what the reference keeps in double is promoted.
+HWY_INLINE void point(const BakeLight& l, VF px, VF py, VF pz, VD nx, VD ny, VD nz, Acc& acc) {
   const DD d;
-  const VD dx = to_f32(hn::Sub(hn::Set(d, l.x), px));
-  const VD dy = to_f32(hn::Sub(hn::Set(d, l.y), py));
-  const VD dz = to_f32(hn::Sub(hn::Set(d, l.z), pz));
-  const VD dist2 = to_f32(hn::Add(hn::Add(hn::Mul(dz, dz), hn::Mul(dy, dy)), hn::Mul(dx, dx)));
-  const VD dist = to_f32(hn::Sqrt(dist2));
+  const DF df;
+  const VD dx = promote(hn::Sub(hn::Set(df, l.x), px));
+  const VD dy = promote(hn::Sub(hn::Set(df, l.y), py));
+  const VD dz = promote(hn::Sub(hn::Set(df, l.z), pz));
+  const VF dist2f = demote(hn::Add(hn::Add(hn::Mul(dz, dz), hn::Mul(dy, dy)), hn::Mul(dx, dx)));
+  const VD dist = promote(hn::Sqrt(dist2f));
   const VD range = hn::Set(d, l.range);
   const MD in_range = hn::Lt(dist, range);
   if (hn::AllFalse(d, in_range)) return;
+  const VD dist2 = promote(dist2f);
   const VD nd = hn::Add(hn::Add(hn::Mul(nx, dx), hn::Mul(ny, dy)), hn::Mul(nz, dz));
   const VD s = hn::Mul(hn::Add(nd, hn::Mul(hn::Set(d, kWrapBias), dist)), hn::Set(d, kWrapScale));
   const MD lit = hn::And(in_range, hn::Gt(s, hn::Zero(d)));
@@ -97,21 +126,26 @@ void BakeSimd(const BakeLight* lights, std::size_t count, const Vec3* positions,
               const Vec3* normals, Rgba8* out, std::size_t n) {
   const DD d;
   const std::size_t lanes = hn::Lanes(d);
-  HWY_ALIGN double buf[6][kMaxLanes];
-  HWY_ALIGN double res[3][kMaxLanes];
+  const DF df;
+  // A partial last block: its valid vertices, then copies of the first, in a full buffer.
+  HWY_ALIGN float tail[2][3 * kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t m = n - i < lanes ? n - i : lanes;
-    for (std::size_t j = 0; j < lanes; ++j) {
-      const std::size_t v = i + (j < m ? j : 0);
-      buf[0][j] = positions[v].x;
-      buf[1][j] = positions[v].y;
-      buf[2][j] = positions[v].z;
-      buf[3][j] = normals[v].x;
-      buf[4][j] = normals[v].y;
-      buf[5][j] = normals[v].z;
+    const float* pp = &positions[i].x;
+    const float* np = &normals[i].x;
+    if (m < lanes) {
+      for (std::size_t j = 0; j < lanes; ++j) {
+        const std::size_t v = i + (j < m ? j : 0);
+        std::memcpy(&tail[0][3 * j], &positions[v], sizeof(Vec3));
+        std::memcpy(&tail[1][3 * j], &normals[v], sizeof(Vec3));
+      }
+      pp = tail[0];
+      np = tail[1];
     }
-    const VD px = hn::Load(d, buf[0]), py = hn::Load(d, buf[1]), pz = hn::Load(d, buf[2]);
-    const VD nx = hn::Load(d, buf[3]), ny = hn::Load(d, buf[4]), nz = hn::Load(d, buf[5]);
+    VF px, py, pz, fx, fy, fz;
+    hn::LoadInterleaved3(df, pp, px, py, pz);
+    hn::LoadInterleaved3(df, np, fx, fy, fz);
+    const VD nx = promote(fx), ny = promote(fy), nz = promote(fz);
     Acc acc{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
     for (std::size_t k = 0; k < count; ++k) {
       if (lights[k].kind == BakeLight::kDirectional) {
@@ -120,13 +154,18 @@ void BakeSimd(const BakeLight* lights, std::size_t count, const Vec3* positions,
         point(lights[k], px, py, pz, nx, ny, nz, acc);
       }
     }
-    hn::Store(acc.r, d, res[0]);
-    hn::Store(acc.g, d, res[1]);
-    hn::Store(acc.b, d, res[2]);
-    for (std::size_t j = 0; j < m; ++j) {
-      // The lanes hold floats exactly (every value went through to_f32, or is 0).
-      out[i + j] = to_rgba8(Rgb{static_cast<float>(res[0][j]), static_cast<float>(res[1][j]),
-                                static_cast<float>(res[2][j])});
+    // The bytes: clamp to [0, 1] with to_byte's rule (c > 0 ? c : 0, then c < 1 ? c : 1, so
+    // NaN → 0), then trunc(c·255): the product of a float and 255 is exact in double, so the
+    // truncating conversion gives to_byte's value exactly. Packed as r | g << 8 | b << 16 |
+    // 0xFF << 24, the Rgba8 bytes in memory order.
+    const VI rgba = hn::Or(hn::Or(byte_of(acc.r), hn::ShiftLeft<8>(byte_of(acc.g))),
+                           hn::Or(hn::ShiftLeft<16>(byte_of(acc.b)), hn::Set(DI(), -16777216)));
+    if (m == lanes) {
+      hn::StoreU(rgba, DI(), reinterpret_cast<std::int32_t*>(out + i));
+    } else {
+      HWY_ALIGN std::int32_t buf[kMaxLanes];
+      hn::Store(rgba, DI(), buf);
+      std::memcpy(out + i, buf, m * sizeof(std::int32_t));
     }
   }
 }
