@@ -1,5 +1,6 @@
 // C API: the static-light bake, the world ambient and D3D-style vertex lighting
 // (include/aclight/aclight.h, docs/interior.md).
+#include <cstddef>
 #include <limits>
 #include <span>
 #include <string>
@@ -16,6 +17,17 @@ static_assert(sizeof(aclight::Vec3) == 3 * sizeof(float) &&
               alignof(aclight::Vec3) == alignof(float));
 static_assert(sizeof(aclight::Rgba8) == 4 && alignof(aclight::Rgba8) == 1);
 static_assert(sizeof(aclight::Rgb) == 3 * sizeof(float) && alignof(aclight::Rgb) == alignof(float));
+
+// The C records are plain arrays of 4-byte fields without padding: C# and ctypes declare them
+// with sequential layout at these offsets (docs/c-api.md).
+static_assert(offsetof(aclight_static_light, position) == 4);
+static_assert(offsetof(aclight_static_light, direction) == 16);
+static_assert(offsetof(aclight_static_light, color) == 28);
+static_assert(offsetof(aclight_static_light, intensity) == 40);
+static_assert(offsetof(aclight_static_light, falloff) == 44);
+static_assert(offsetof(aclight_static_light, cone_angle) == 48);
+static_assert(sizeof(aclight_static_light) == 52);
+static_assert(sizeof(aclight_d3d_material) == 36);
 
 namespace {
 

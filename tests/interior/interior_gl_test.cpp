@@ -298,6 +298,8 @@ TEST(InteriorGl, HardwareLitMeshPixelsMatchTheCpu) {
         }
       }
     }
+    std::printf("hardware-lit %s: worst vertex pixel difference %d\n", cell ? "cell" : "object",
+                worst);
     EXPECT_LE(worst, 1) << (cell ? "cell" : "object");
   }
 }
