@@ -43,7 +43,7 @@ static_assert(sizeof(SceneLight) == 32);
 
 struct SceneLightingUbo {
   Std140Vec4 cell_ambient;        // offset 0
-  SceneLight lights[kMaxLights];  // offset 16, stride 32; lights[0] is the sun
+  SceneLight lights[kMaxLights];  // offset 16, stride 32; lights[0] is the sun, 1..7 reserved
   float ndotl_floor = 0.0f;       // offset 272: d = max(N·L, ndotl_floor)
   float ceiling = 1.0f;           // offset 276: per-channel upper clamp (+inf: none)
   std::int32_t light_count = 0;   // offset 280: active lights (Layout A's own field; B sets it too)

@@ -36,7 +36,7 @@ SceneLightingUbo SceneLightingUbo::from_frame(const FrameLighting& f, const Ligh
                                               const LightingModel& model, const FogState& fog,
                                               UboLayout layout) {
   SceneLightingUbo u;
-  u.light_count = 1;  // the sun (directional); further slots are the caller's
+  u.light_count = 1;  // the sun; slots 1..7 are reserved (indoors: HardwareLightingUbo)
   u.lights[0].dir_and_range = vec4(f.sun, 0.0f);
   u.lights[0].color_and_intensity = vec4(f.sun_rgb, 1.0f);
   u.ndotl_floor = f.ndotl_floor;
