@@ -1,8 +1,7 @@
-// Interiors on the GPU (library aclight_gl, issue 12): the interior program (shaders/interior.vert
-// with shaders/d3d_lighting.glsl) drawing env-cell walls with their baked colour as the
-// emissive and objects with their material, lit by the device's hardware lights; and the
-// transform-feedback capture the parity tests compare with d3d_light_vertex. The scene
-// renderer builds on these; docs/interior.md "GLSL".
+// Interiors on the GPU (library aclight_gl): the interior program (shaders/interior.vert with
+// shaders/d3d_lighting.glsl) drawing env-cell walls with their baked colour as the emissive and
+// objects with their material, lit by the device's hardware lights. The parity tests' capture
+// of its vertex stage is in gl_testing.hpp. docs/interior.md "GLSL".
 #pragma once
 
 #include <cstdint>
@@ -11,7 +10,10 @@
 
 #include "aclight/d3d_lighting.hpp"
 #include "aclight/export.hpp"
-#include "aclight/gl.hpp"
+#include "aclight/gl_camera.hpp"
+#include "aclight/gl_context.hpp"
+#include "aclight/image.hpp"
+#include "aclight/result.hpp"
 
 namespace aclight {
 
@@ -34,12 +36,5 @@ ACLIGHT_API Result<RgbaImage> render_interior(GlContext& context,
                                               std::span<const InteriorDraw> draws,
                                               const Camera& camera, int width, int height,
                                               Color8 clear = Color8{0, 0, 0, 255});
-
-// Runs the interior program's vertex stage over the vertices (identity transforms, normals as
-// given) and reads back its float output v_d3d: the GPU's d3d_light_vertex. `baked` empty: the
-// material's emissive; otherwise one baked colour per vertex.
-ACLIGHT_API Result<std::vector<Rgb>> capture_d3d_lighting(
-    GlContext& context, const HardwareLightingUbo& lights, const D3DMaterial& material,
-    std::span<const Vec3> positions, std::span<const Vec3> normals, std::span<const Rgba8> baked);
 
 }  // namespace aclight

@@ -1,20 +1,20 @@
 // The bake's batch entry points: size checks, the split over the worker pool (one pool for the
-// whole library, src/lighting/worker_pool.hpp) and the dispatched SIMD kernel. Every split and
+// whole library, src/common/parallel.hpp) and the dispatched SIMD kernel. Every split and
 // every target gives bake_static_light_vertex's bytes (docs/interior.md "The static-light bake").
 #include <algorithm>
 #include <cassert>
 
 #include "aclight/static_light_bake.hpp"
+#include "common/parallel.hpp"
 #include "interior/bake_detail.hpp"
 #include "lighting/light_kernels.hpp"
-#include "lighting/worker_pool.hpp"
 
 namespace aclight {
 
 namespace {
 
 using bake_detail::BakeLight;
-using lighting_detail::WorkerPool;
+using detail::ThreadPool;
 
 // Work is counted in vertex·lights (one light evaluated at one vertex). Below this much, one
 // thread does the whole batch (waking the pool costs more); above, tasks of about this much
@@ -24,7 +24,7 @@ constexpr std::size_t kTaskWork = std::size_t{1} << 16;
 
 unsigned thread_count(std::size_t work, unsigned requested) {
   if (work < kParallelMinWork || requested == 1) return 1;
-  const unsigned pool = WorkerPool::instance().size();
+  const unsigned pool = ThreadPool::instance().size();
   return requested == 0 ? pool : std::min(requested, pool);
 }
 
@@ -59,7 +59,7 @@ void bake_static_lights(std::span<const Vec3> positions, std::span<const Vec3> n
   per = std::min(per, (n + 4 * threads - 1) / (4 * threads));
   per = (per + 63) / 64 * 64;
   const auto tasks = static_cast<unsigned>((n + per - 1) / per);
-  WorkerPool::instance().run(tasks, threads, [&](unsigned t) {
+  ThreadPool::instance().run(tasks, threads, [&](unsigned t) {
     const std::size_t begin = per * t;
     bake_range(prepared, positions, normals, out, begin, std::min(per, n - begin));
   });
@@ -90,7 +90,7 @@ void bake_static_lights(std::span<const BakeMesh> meshes, const BakeOptions& opt
     return;
   }
   starts.push_back(meshes.size());
-  WorkerPool::instance().run(static_cast<unsigned>(starts.size() - 1), threads, [&](unsigned t) {
+  ThreadPool::instance().run(static_cast<unsigned>(starts.size() - 1), threads, [&](unsigned t) {
     for (std::size_t i = starts[t]; i < starts[t + 1]; ++i) bake_one(meshes[i]);
   });
 }

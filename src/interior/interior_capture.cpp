@@ -2,6 +2,7 @@
 // feedback, for the parity tests against d3d_light_vertex (docs/interior.md "Tolerance").
 #include <cstdio>
 
+#include "aclight/gl_testing.hpp"
 #include "aclight/interior_gl.hpp"
 #include "gpu/gl_internal.hpp"
 #include "interior/interior_gl_detail.hpp"
