@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 
 #include "aclight/export.hpp"
 #include "aclight/lighting.hpp"
