@@ -150,8 +150,7 @@ ACLIGHT_API size_t aclight_ubo_size(void);
 ACLIGHT_API aclight_status aclight_ubo_bytes(const aclight_lighting* lighting, aclight_model model,
                                              aclight_ubo_layout layout, void* out, size_t capacity);
 
-/* ---- Interior lighting: the static-light bake and D3D-style object lighting (docs/interior.md)
- * ---- */
+/* ---- Interior lighting: the static-light bake, D3D-style lighting (docs/interior.md) ---- */
 
 /* A light in the frame of the mesh it lights. type: 0 point, 1 directional, 2 spot (ignored by
  * the bake; a spot light on objects). */
