@@ -35,6 +35,10 @@ struct Camera {
   // A perspective view from the south-west, above the terrain, looking at its centre, with the
   // retail vertical field of view 67.5° (the projection of Render::SetFOV, docs/gpu.md).
   static Camera perspective_view(const TerrainScene& scene, float aspect);
+  // A perspective camera at `eye` looking at `target` (AC axes, z up) with vertical field of
+  // view `fov_y_degrees` (retail: 67.5) and planes at z_near, z_far.
+  static Camera look_at(Vec3 eye, Vec3 target, float fov_y_degrees, float aspect,
+                        float z_near = 0.1f, float z_far = 4000.0f);
 };
 
 }  // namespace aclight

@@ -15,9 +15,11 @@
 
 namespace aclight {
 
-enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky };
+// kInterior: env cells and objects indoors, D3D hardware lights (interior.vert, docs/interior.md).
+enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky, kInterior };
 std::span<const ProgramKind> all_program_kinds();
-std::string_view program_name(ProgramKind kind);  // "terrain", "mesh", "mesh_instanced", "sky"
+// "terrain", "mesh", "mesh_instanced", "sky", "interior"
+std::string_view program_name(ProgramKind kind);
 
 // Compile-time variants of a program (the defines of shaders/lighting.glsl).
 struct ShaderVariant {

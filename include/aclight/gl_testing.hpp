@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "aclight/d3d_lighting.hpp"
 #include "aclight/gl_context.hpp"
 #include "aclight/gl_shaders.hpp"
 #include "aclight/lighting.hpp"
@@ -25,6 +26,13 @@ Result<CapturedLighting> capture_vertex_lighting(GlContext& context, ProgramKind
                                                  const ShaderVariant& variant,
                                                  const SceneLightingUbo& ubo,
                                                  std::span<const Vec3> normals);
+
+// Runs the interior program's vertex stage over the vertices (identity transforms, normals as
+// given) and reads back its float output v_d3d: the GPU's d3d_light_vertex. `baked` empty: the
+// material's emissive; otherwise one baked colour per vertex.
+ACLIGHT_API Result<std::vector<Rgb>> capture_d3d_lighting(
+    GlContext& context, const HardwareLightingUbo& lights, const D3DMaterial& material,
+    std::span<const Vec3> positions, std::span<const Vec3> normals, std::span<const Rgba8> baked);
 
 // What the current context is, as the driver reports it (glGetIntegerv, eglGetCurrentSurface).
 struct GlContextInfo {
