@@ -143,7 +143,8 @@ struct BatchOptions {
 // Batch lighting: out[i] = light_vertex(frame, normal i) (or to_rgba8 of it), bit for bit, for
 // every layout, every SIMD target and any thread count. `out` must have as many elements as
 // there are normals (SoA: x, y and z all of that size); a size mismatch is a precondition
-// violation (asserts). Input and output must not overlap.
+// violation that stops the program in every build (ACLIGHT_CHECK, docs/architecture.md
+// "Errors"). Input and output must not overlap.
 void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rgb> out,
                     BatchOptions options = {});
 void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, std::span<Rgb> out,

@@ -1,6 +1,8 @@
-// Recoverable errors as values (DESIGN.md "Errors"): a Result<T> holds either a T or an Error
-// whose message names what went wrong and where (file, record id, byte offset). Programmer errors
-// (violated preconditions) assert instead.
+// Recoverable errors as values (docs/architecture.md "Errors"): a Result<T> holds either a T or
+// an Error whose message names what went wrong and where (file, record id, byte offset).
+// Programmer errors are not values: ACLIGHT_CHECK (src/common/check.hpp) stops the program where
+// a violated precondition would corrupt memory, and assert() checks the rest in the asan and
+// fuzz builds.
 #pragma once
 
 #include <cassert>
@@ -105,13 +107,17 @@ class [[nodiscard]] Status {
 // On failure the enclosing function returns the Error (it must return a Result<U> or a Status).
 #define ACLIGHT_RESULT_CONCAT_INNER(a, b) a##b
 #define ACLIGHT_RESULT_CONCAT(a, b) ACLIGHT_RESULT_CONCAT_INNER(a, b)
-#define ACLIGHT_TRY(expr)                                         \
-  do {                                                            \
-    auto&& aclight_try_result_ = (expr);                          \
-    if (!aclight_try_result_) return aclight_try_result_.error(); \
+// Each expansion names its temporary uniquely (__COUNTER__), so one ACLIGHT_TRY may hold a
+// lambda that uses ACLIGHT_TRY itself without shadowing.
+#define ACLIGHT_TRY(expr) \
+  ACLIGHT_TRY_IMPL(ACLIGHT_RESULT_CONCAT(aclight_try_result_, __COUNTER__), expr)
+#define ACLIGHT_TRY_IMPL(tmp, expr) \
+  do {                              \
+    auto&& tmp = (expr);            \
+    if (!tmp) return tmp.error();   \
   } while (false)
 #define ACLIGHT_TRY_ASSIGN(lhs, expr) \
-  ACLIGHT_TRY_ASSIGN_IMPL(ACLIGHT_RESULT_CONCAT(aclight_try_result_, __LINE__), lhs, expr)
+  ACLIGHT_TRY_ASSIGN_IMPL(ACLIGHT_RESULT_CONCAT(aclight_try_result_, __COUNTER__), lhs, expr)
 #define ACLIGHT_TRY_ASSIGN_IMPL(tmp, lhs, expr) \
   auto tmp = (expr);                            \
   if (!tmp) return tmp.error();                 \

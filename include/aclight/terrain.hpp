@@ -78,8 +78,8 @@ struct TerrainBlock {
 };
 
 // CLandBlockStruct::generate + calc_lighting's normal pass. poly_size must be 1, 2, 4 or 8
-// (asserted); trans_dir applies TransAdjust (spec §4.5) where retail does (poly size 2 or 4).
-// The block id used for the split hash is `block.id`.
+// (checked in every build: any other value stops the program); trans_dir applies TransAdjust (spec
+// §4.5) where retail does (poly size 2 or 4). The block id used for the split hash is `block.id`.
 TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
                                  int poly_size = 1,
                                  BlockDirection trans_dir = BlockDirection::kInViewerBlock);

@@ -83,7 +83,7 @@ AtmosphereSnapshot to_snapshot(const aclight_lighting& l) {
   return s;
 }
 
-bool to_model(aclight_model model, LightingModel& out) {
+Result<LightingModel> to_model(aclight_model model) {
   LightingModelKind kind{};
   // A value from another language may be any integer: map explicitly, reject the rest.
   switch (static_cast<int>(model)) {
@@ -106,10 +106,10 @@ bool to_model(aclight_model model, LightingModel& out) {
       kind = LightingModelKind::kLegacySky;
       break;
     default:
-      return false;
+      return Error{ErrorCode::kBadValue,
+                   "unknown model " + std::to_string(static_cast<int>(model))};
   }
-  out = LightingModel::preset(kind);
-  return true;
+  return LightingModel::preset(kind);
 }
 
 }  // namespace aclight::capi

@@ -54,7 +54,7 @@ aclight_lighting to_c(const AtmosphereSnapshot& snapshot);
 LightingState to_state(const aclight_lighting& lighting);
 // A snapshot carrying what a relight and the uniform block use (lighting, object ambient, fog).
 AtmosphereSnapshot to_snapshot(const aclight_lighting& lighting);
-// The preset for a C model value; false for a value outside the enum.
-bool to_model(aclight_model model, LightingModel& out);
+// The preset for a C model value; an error for a value outside the enum.
+Result<LightingModel> to_model(aclight_model model);
 
 }  // namespace aclight::capi

@@ -22,17 +22,15 @@ template <class Out>
 aclight_status light(const char* fn, const aclight_lighting* lighting, aclight_model model,
                      const float* normals_xyz, size_t count, Out* out) {
   if (lighting == nullptr) return fail(fn, "lighting is NULL");
-  aclight::LightingModel m;
-  if (!aclight::capi::to_model(model, m)) {
-    return fail(fn, "unknown model " + std::to_string(static_cast<int>(model)));
-  }
+  const aclight::Result<aclight::LightingModel> m = aclight::capi::to_model(model);
+  if (!m) return fail(fn, m.error());
   if (count == 0) return ACLIGHT_OK;
   if (normals_xyz == nullptr || out == nullptr) return fail(fn, "normals or output is NULL");
   if (count > std::numeric_limits<size_t>::max() / (3 * sizeof(float))) {
     return fail(fn, "count " + std::to_string(count) + " is too large");
   }
   const aclight::FrameLighting frame =
-      aclight::make_frame_lighting(aclight::capi::to_state(*lighting), m);
+      aclight::make_frame_lighting(aclight::capi::to_state(*lighting), *m);
   std::span<const aclight::Vec3> normals{reinterpret_cast<const aclight::Vec3*>(normals_xyz),
                                          count};
   aclight::light_vertices(frame, normals, std::span<Out>{out, count});

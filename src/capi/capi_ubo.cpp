@@ -11,7 +11,9 @@ using aclight::capi::guarded;
 
 extern "C" {
 
-size_t aclight_ubo_size(void) { return sizeof(aclight::SceneLightingUbo); }
+size_t aclight_ubo_size(void) {
+  return sizeof(aclight::SceneLightingUbo);
+}
 
 aclight_status aclight_ubo_bytes(const aclight_lighting* lighting, aclight_model model,
                                  aclight_ubo_layout layout, void* out, size_t capacity) {
@@ -23,17 +25,20 @@ aclight_status aclight_ubo_bytes(const aclight_lighting* lighting, aclight_model
     }
     aclight::UboLayout ubo_layout{};
     switch (static_cast<int>(layout)) {
-      case ACLIGHT_UBO_LAYOUT_A: ubo_layout = aclight::UboLayout::kA; break;
-      case ACLIGHT_UBO_LAYOUT_B: ubo_layout = aclight::UboLayout::kB; break;
+      case ACLIGHT_UBO_LAYOUT_A:
+        ubo_layout = aclight::UboLayout::kA;
+        break;
+      case ACLIGHT_UBO_LAYOUT_B:
+        ubo_layout = aclight::UboLayout::kB;
+        break;
       default:
-        return fail("aclight_ubo_bytes", "unknown layout " + std::to_string(static_cast<int>(layout)));
+        return fail("aclight_ubo_bytes",
+                    "unknown layout " + std::to_string(static_cast<int>(layout)));
     }
-    aclight::LightingModel m;
-    if (!aclight::capi::to_model(model, m)) {
-      return fail("aclight_ubo_bytes", "unknown model " + std::to_string(static_cast<int>(model)));
-    }
+    const aclight::Result<aclight::LightingModel> m = aclight::capi::to_model(model);
+    if (!m) return fail("aclight_ubo_bytes", m.error());
     const aclight::SceneLightingUbo ubo =
-        aclight::SceneLightingUbo::build(aclight::capi::to_snapshot(*lighting), m, ubo_layout);
+        aclight::SceneLightingUbo::build(aclight::capi::to_snapshot(*lighting), *m, ubo_layout);
     std::memcpy(out, &ubo, sizeof ubo);
     return ACLIGHT_OK;
   });

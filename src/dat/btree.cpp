@@ -12,8 +12,8 @@ namespace dat {
 
 Status read_node(const DatFile::Impl& f, std::uint32_t offset, std::uint64_t id, Node& node) {
   std::uint8_t buf[62 * 4 + 4 + 61 * 24];
-  Status s = read_chain(f, offset, static_cast<std::uint32_t>(f.node_size), id, "B-tree node", buf);
-  if (!s) return s;
+  ACLIGHT_TRY(
+      read_chain(f, offset, static_cast<std::uint32_t>(f.node_size), id, "B-tree node", buf));
   node.offset = offset;
   for (int i = 0; i < kBranches; ++i) node.branches[i] = load_u32_le(buf + 4 * i);
   node.count = load_u32_le(buf + 4 * kBranches);
@@ -61,15 +61,13 @@ struct Walker {
       return error(f, ErrorCode::kTreeLoop, kNoId, offset, "B-tree reaches a node twice, node");
     }
     Node node;
-    Status s = read_node(f, offset, kNoId, node);
-    if (!s) return s;
+    ACLIGHT_TRY(read_node(f, offset, kNoId, node));
     ++stats.nodes;
     stats.depth = std::max(stats.depth, depth);
     bool leaf = node.leaf();
     for (std::uint32_t i = 0; i <= node.count; ++i) {
       if (!leaf && !no_child(node.branches[i])) {
-        s = walk(node.branches[i], depth + 1);
-        if (!s) return s;
+        ACLIGHT_TRY(walk(node.branches[i], depth + 1));
       }
       if (i < node.count) {
         ++stats.entries;
@@ -96,8 +94,7 @@ Result<DatEntry> DatFile::find(std::uint32_t id) const {
       }
     }
     path[depth] = offset;
-    Status s = dat::read_node(f, offset, id, node);
-    if (!s) return s.error();
+    ACLIGHT_TRY(dat::read_node(f, offset, id, node));
     // Binary search on unsigned ids (spec §1.3 lookup step 2).
     const DatEntry* begin = node.entries;
     const DatEntry* end = node.entries + node.count;
@@ -120,8 +117,7 @@ Result<DatEntry> DatFile::find(std::uint32_t id) const {
 Result<std::vector<DatEntry>> DatFile::entries() const {
   std::vector<DatEntry> out;
   dat::Walker w{*impl_, &out, {}, {}};
-  Status s = w.walk(static_cast<std::uint32_t>(impl_->header.root), 1);
-  if (!s) return s.error();
+  ACLIGHT_TRY(w.walk(static_cast<std::uint32_t>(impl_->header.root), 1));
   // A valid tree walks in order already; a damaged one is still listed sorted.
   auto by_id = [](const DatEntry& a, const DatEntry& b) { return a.id < b.id; };
   if (!std::is_sorted(out.begin(), out.end(), by_id))
@@ -131,8 +127,7 @@ Result<std::vector<DatEntry>> DatFile::entries() const {
 
 Result<DatTreeStats> DatFile::tree_stats() const {
   dat::Walker w{*impl_, nullptr, {}, {}};
-  Status s = w.walk(static_cast<std::uint32_t>(impl_->header.root), 1);
-  if (!s) return s.error();
+  ACLIGHT_TRY(w.walk(static_cast<std::uint32_t>(impl_->header.root), 1));
   return w.stats;
 }
 

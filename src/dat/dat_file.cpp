@@ -142,8 +142,7 @@ Result<DatFile> DatFile::open(const std::string& path) {
     impl->data = static_cast<const std::uint8_t*>(m);
   }
   ::close(fd);
-  Status s = parse_header(*impl);
-  if (!s) return s.error();
+  ACLIGHT_TRY(parse_header(*impl));
   return DatFile(std::move(impl));
 }
 
@@ -153,8 +152,7 @@ Result<DatFile> DatFile::open_memory(std::vector<std::uint8_t> bytes, std::strin
   impl->owned = std::move(bytes);
   impl->data = impl->owned.data();
   impl->size = std::min<std::size_t>(impl->owned.size(), 0x7FFFFFFFu);
-  Status s = parse_header(*impl);
-  if (!s) return s.error();
+  ACLIGHT_TRY(parse_header(*impl));
   return DatFile(std::move(impl));
 }
 
@@ -179,8 +177,7 @@ Result<std::vector<std::uint8_t>> DatFile::read_stored(const DatEntry& entry) co
         "record size " + std::to_string(entry.size) + " is larger than the file, first block");
   }
   out.resize(entry.size);
-  Status s = dat::read_chain(f, entry.offset, entry.size, entry.id, "record", out.data());
-  if (!s) return s.error();
+  ACLIGHT_TRY(dat::read_chain(f, entry.offset, entry.size, entry.id, "record", out.data()));
   return out;
 }
 
@@ -196,22 +193,19 @@ Status DatFile::read_into(const DatEntry& entry, std::vector<std::uint8_t>& out)
     return dat::read_chain(f, entry.offset, entry.size, entry.id, "record", out.data());
   }
   std::vector<std::uint8_t> stored(entry.size);
-  Status s = dat::read_chain(f, entry.offset, entry.size, entry.id, "record", stored.data());
-  if (!s) return s;
+  ACLIGHT_TRY(dat::read_chain(f, entry.offset, entry.size, entry.id, "record", stored.data()));
   return dat::inflate_record(f, entry, stored, out);
 }
 
 Result<std::vector<std::uint8_t>> DatFile::read(const DatEntry& entry) const {
   std::vector<std::uint8_t> out;
-  Status s = read_into(entry, out);
-  if (!s) return s.error();
+  ACLIGHT_TRY(read_into(entry, out));
   return out;
 }
 
 Result<std::vector<std::uint8_t>> DatFile::read(std::uint32_t id) const {
-  auto e = find(id);
-  if (!e) return e.error();
-  return read(*e);
+  ACLIGHT_TRY_ASSIGN(const DatEntry entry, find(id));
+  return read(entry);
 }
 
 }  // namespace aclight

@@ -24,15 +24,12 @@ Result<CapturedLighting> capture_vertex_lighting(GlContext&, ProgramKind kind,
   if (kind == ProgramKind::kSky)
     return Error{ErrorCode::kUnsupported, "the sky program lights no vertices"};
   static const char* const kVaryings[] = {"v_lit", "v_bytes"};
-  auto program = gl_detail::build_program(kind, variant, kVaryings);
-  if (!program) return program.error();
-  const GLuint p = *program;
+  ACLIGHT_TRY_ASSIGN(const GLuint p, gl_detail::build_program(kind, variant, kVaryings));
   const auto n = static_cast<GLsizei>(normals.size());
 
   // Transform feedback still needs a complete draw framebuffer.
   gl_detail::Framebuffer fb;
-  Status st = fb.create(4, 4);
-  if (!st) return st.error();
+  ACLIGHT_TRY(fb.create(4, 4));
 
   GLuint vao = 0, vbo = 0, tfb = 0, ubuf = 0;
   glGenVertexArrays(1, &vao);

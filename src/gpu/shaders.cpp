@@ -81,8 +81,7 @@ Status splice(std::string_view name, std::set<std::string>& seen, std::string& o
         return Error{ErrorCode::kParse,
                      std::string(name) + ":" + std::to_string(number) + ": malformed #include"};
       }
-      Status st = splice(line.substr(q1 + 1, q2 - q1 - 1), seen, out);
-      if (!st) return st;
+      ACLIGHT_TRY(splice(line.substr(q1 + 1, q2 - q1 - 1), seen, out));
       continue;
     }
     out += line;
@@ -131,8 +130,7 @@ Result<std::string> shader_source(ProgramKind kind, bool fragment, const ShaderV
   const std::string name = std::string(program_name(kind)) + (fragment ? ".frag" : ".vert");
   std::set<std::string> seen;
   std::string body;
-  Status st = splice(name, seen, body);
-  if (!st) return st.error();
+  ACLIGHT_TRY(splice(name, seen, body));
   // The defines go right after the #version line (which must stay first).
   std::string defines;
   if (variant.truncate_bytes) defines += "#define ACLIGHT_TRUNCATE_BYTES 1\n";
@@ -180,26 +178,23 @@ Result<GLuint> compile(GLenum stage, const std::string& source, const std::strin
 Result<GLuint> build_program(ProgramKind kind, const ShaderVariant& variant,
                              std::span<const char* const> feedback_varyings) {
   const std::string base(program_name(kind));
-  auto vs_src = shader_source(kind, false, variant);
-  if (!vs_src) return vs_src.error();
-  auto fs_src = shader_source(kind, true, variant);
-  if (!fs_src) return fs_src.error();
-  auto vs = compile(GL_VERTEX_SHADER, *vs_src, base + ".vert");
-  if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, *fs_src, base + ".frag");
+  ACLIGHT_TRY_ASSIGN(const std::string vs_src, shader_source(kind, false, variant));
+  ACLIGHT_TRY_ASSIGN(const std::string fs_src, shader_source(kind, true, variant));
+  ACLIGHT_TRY_ASSIGN(const GLuint vs, compile(GL_VERTEX_SHADER, vs_src, base + ".vert"));
+  auto fs = compile(GL_FRAGMENT_SHADER, fs_src, base + ".frag");
   if (!fs) {
-    glDeleteShader(*vs);
+    glDeleteShader(vs);
     return fs.error();
   }
   GLuint p = glCreateProgram();
-  glAttachShader(p, *vs);
+  glAttachShader(p, vs);
   glAttachShader(p, *fs);
   if (!feedback_varyings.empty()) {
     glTransformFeedbackVaryings(p, static_cast<GLsizei>(feedback_varyings.size()),
                                 feedback_varyings.data(), GL_INTERLEAVED_ATTRIBS);
   }
   glLinkProgram(p);
-  glDeleteShader(*vs);
+  glDeleteShader(vs);
   glDeleteShader(*fs);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
@@ -220,9 +215,8 @@ void bind_lighting_block(GLuint program) {
 }  // namespace gl_detail
 
 Status check_program(GlContext&, ProgramKind kind, const ShaderVariant& variant) {
-  auto p = gl_detail::build_program(kind, variant);
-  if (!p) return p.error();
-  glDeleteProgram(*p);
+  ACLIGHT_TRY_ASSIGN(const GLuint p, gl_detail::build_program(kind, variant));
+  glDeleteProgram(p);
   return {};
 }
 

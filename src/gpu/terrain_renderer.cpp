@@ -29,10 +29,9 @@ struct TerrainRenderer::Impl {
   Result<GLuint> program(const ShaderVariant& v) {
     const auto key = std::make_tuple(v.truncate_bytes, v.per_pixel, static_cast<int>(v.layout));
     if (auto it = programs.find(key); it != programs.end()) return it->second;
-    auto p = gl_detail::build_program(ProgramKind::kTerrain, v);
-    if (!p) return p.error();
-    programs[key] = *p;
-    return *p;
+    ACLIGHT_TRY_ASSIGN(const GLuint p, gl_detail::build_program(ProgramKind::kTerrain, v));
+    programs[key] = p;
+    return p;
   }
 };
 
@@ -64,8 +63,7 @@ Result<std::unique_ptr<TerrainRenderer>> TerrainRenderer::create(GlContext&,
   }
   std::unique_ptr<TerrainRenderer> r(new TerrainRenderer());
   Impl& s = *r->impl_;
-  Status st = s.fb.create(width, height);
-  if (!st) return st.error();
+  ACLIGHT_TRY(s.fb.create(width, height));
 
   std::vector<Vertex> vertices;
   std::vector<std::uint32_t> indices;
@@ -104,9 +102,7 @@ Result<std::unique_ptr<TerrainRenderer>> TerrainRenderer::create(GlContext&,
   glGenBuffers(1, &s.ubo);
   glBindBuffer(GL_UNIFORM_BUFFER, s.ubo);
   glBufferData(GL_UNIFORM_BUFFER, sizeof(SceneLightingUbo), nullptr, GL_DYNAMIC_DRAW);
-  auto sky = gl_detail::build_program(ProgramKind::kSky, ShaderVariant{});
-  if (!sky) return sky.error();
-  s.sky_program = *sky;
+  ACLIGHT_TRY_ASSIGN(s.sky_program, gl_detail::build_program(ProgramKind::kSky, ShaderVariant{}));
   if (glGetError() != GL_NO_ERROR) return gl_detail::gl_error("uploading the terrain");
   return r;
 }
@@ -115,8 +111,7 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
                              const TerrainRenderSettings& settings) {
   Impl& s = *impl_;
   const ShaderVariant variant = shader_variant_for(settings.model, settings.layout);
-  auto prog = s.program(variant);
-  if (!prog) return prog.error();
+  ACLIGHT_TRY_ASSIGN(const GLuint prog, s.program(variant));
 
   // The uniform block, built for this frame (the ambient is multiplied here, never at load).
   const SceneLightingUbo ubo = SceneLightingUbo::build(snapshot, settings.model, settings.layout);
@@ -150,10 +145,10 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glUseProgram(*prog);
-  set_mat4(*prog, "u_view", settings.camera.view);
-  set_mat4(*prog, "u_proj", settings.camera.proj);
-  glUniform1i(glGetUniformLocation(*prog, "u_fog"),
+  glUseProgram(prog);
+  set_mat4(prog, "u_view", settings.camera.view);
+  set_mat4(prog, "u_proj", settings.camera.proj);
+  glUniform1i(glGetUniformLocation(prog, "u_fog"),
               settings.fog && settings.camera.perspective ? 1 : 0);
   glBindVertexArray(s.vao);
   if (settings.albedo == AlbedoMode::kPalette) {
@@ -190,11 +185,10 @@ RgbaImage TerrainRenderer::read_image() const {
 Result<RgbaImage> render_terrain(GlContext& context, const TerrainScene& scene,
                                  const AtmosphereSnapshot& snapshot,
                                  const TerrainRenderSettings& settings) {
-  auto r = TerrainRenderer::create(context, scene, settings.width, settings.height);
-  if (!r) return r.error();
-  Status st = (*r)->draw(snapshot, settings);
-  if (!st) return st.error();
-  return (*r)->read_image();
+  ACLIGHT_TRY_ASSIGN(const std::unique_ptr<TerrainRenderer> renderer,
+                     TerrainRenderer::create(context, scene, settings.width, settings.height));
+  ACLIGHT_TRY(renderer->draw(snapshot, settings));
+  return renderer->read_image();
 }
 
 }  // namespace aclight

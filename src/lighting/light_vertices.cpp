@@ -2,9 +2,9 @@
 // pool (common/parallel.hpp) and call the dispatched SIMD kernels (light_kernels.cpp). Every path
 // computes exactly light_vertex (and to_rgba8) per vertex, whatever the split or the target.
 #include <algorithm>
-#include <cassert>
 
 #include "aclight/lighting.hpp"
+#include "common/check.hpp"
 #include "common/parallel.hpp"
 #include "lighting/light_kernels.hpp"
 
@@ -77,8 +77,9 @@ static_assert(sizeof(Vec3) == 3 * sizeof(float) && sizeof(Rgb) == 3 * sizeof(flo
 
 void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rgb> out,
                     BatchOptions options) {
-  assert(normals.x.size() == out.size() && normals.y.size() == out.size() &&
-         normals.z.size() == out.size());
+  ACLIGHT_CHECK(normals.x.size() == out.size() && normals.y.size() == out.size() &&
+                    normals.z.size() == out.size(),
+                "the normals (x, y, z) and the output differ in size");
   const k::KernelFrame f = k::kernel_frame(frame);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
     k::soa_rgb(f, normals.x.data() + b, normals.y.data() + b, normals.z.data() + b,
@@ -88,7 +89,7 @@ void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rg
 
 void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, std::span<Rgb> out,
                     BatchOptions options) {
-  assert(normals.size() == out.size());
+  ACLIGHT_CHECK(normals.size() == out.size(), "the normals and the output differ in size");
   const k::KernelFrame f = k::kernel_frame(frame);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
     k::aos_rgb(f, floats(normals) + 3 * b, floats(out) + 3 * b, n);
@@ -97,8 +98,9 @@ void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, s
 
 void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rgba8> out,
                     BatchOptions options) {
-  assert(normals.x.size() == out.size() && normals.y.size() == out.size() &&
-         normals.z.size() == out.size());
+  ACLIGHT_CHECK(normals.x.size() == out.size() && normals.y.size() == out.size() &&
+                    normals.z.size() == out.size(),
+                "the normals (x, y, z) and the output differ in size");
   const k::KernelFrame f = k::kernel_frame(frame);
   const bool stream = stream_for(out, options);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
@@ -109,7 +111,7 @@ void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rg
 
 void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, std::span<Rgba8> out,
                     BatchOptions options) {
-  assert(normals.size() == out.size());
+  ACLIGHT_CHECK(normals.size() == out.size(), "the normals and the output differ in size");
   const k::KernelFrame f = k::kernel_frame(frame);
   const bool stream = stream_for(out, options);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
@@ -119,7 +121,7 @@ void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, s
 
 void light_vertices_packed(const FrameLighting& frame, std::span<const std::uint32_t> normals,
                            std::span<Rgba8> out, BatchOptions options) {
-  assert(normals.size() == out.size());
+  ACLIGHT_CHECK(normals.size() == out.size(), "the normals and the output differ in size");
   const k::KernelFrame f = k::kernel_frame(frame);
   const bool stream = stream_for(out, options);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
@@ -129,7 +131,7 @@ void light_vertices_packed(const FrameLighting& frame, std::span<const std::uint
 
 void light_vertices_packed(const FrameLighting& frame, std::span<const std::uint32_t> normals,
                            std::span<Rgb> out, BatchOptions options) {
-  assert(normals.size() == out.size());
+  ACLIGHT_CHECK(normals.size() == out.size(), "the normals and the output differ in size");
   const k::KernelFrame f = k::kernel_frame(frame);
   parallel(out.size(), options, [&](std::size_t b, std::size_t n) {
     k::packed_rgb(f, normals.data() + b, floats(out) + 3 * b, n);

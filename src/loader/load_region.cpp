@@ -46,17 +46,13 @@ Result<Region> load_region(const std::string& path_or_builtin) {
     head.resize(static_cast<std::size_t>(in.gcount()));
   }
   if (has_dat_magic(head)) {
-    auto dat = DatFile::open(path);
-    if (!dat) return dat.error();
-    auto rec = dat->read(kRegionRecordId);
-    if (!rec) return rec.error();
-    auto region = decode_region(*rec);
+    ACLIGHT_TRY_ASSIGN(const DatFile dat, DatFile::open(path));
+    ACLIGHT_TRY_ASSIGN(const std::vector<std::uint8_t> record, dat.read(kRegionRecordId));
+    auto region = decode_region(record);
     if (!region) return with_path(path, region.error());
     return region;
   }
-  auto bytes = read_file(path);
-  if (!bytes) return bytes.error();
-  const auto& b = *bytes;
+  ACLIGHT_TRY_ASSIGN(const std::vector<std::uint8_t> b, read_file(path));
   if (b.size() >= 12 && (b[3] == 0x13) && u32_at(b, 8) == 3) {
     auto region = decode_region(b);
     if (!region) return with_path(path, region.error());

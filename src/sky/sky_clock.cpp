@@ -40,10 +40,9 @@ SkyClock::SkyClock(SkyClockOptions options) : options_(options) {
 }
 
 Status SkyClock::set_region(const Region& region) {
-  Result<Calendar> cal = Calendar::make(region.game_time);
-  if (!cal) return cal.error();
+  ACLIGHT_TRY_ASSIGN(Calendar calendar, Calendar::make(region.game_time));
   region_ = region;
-  clock_.emplace(std::move(cal.value()));
+  clock_.emplace(std::move(calendar));
   next_tick_ = next_light_tick_ = 0.0;
   return {};
 }

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "aclight/record_id.hpp"
 #include "aclight/synthetic.hpp"
+#include "common/embedded.hpp"
 
 namespace aclight::embedded {
 extern const unsigned char builtin_terrain_json[];
@@ -36,47 +38,95 @@ struct Params {
   std::vector<Wave> waves;
 };
 
-Result<Params> load_params() {
-  const std::string text(reinterpret_cast<const char*>(embedded::builtin_terrain_json),
-                         embedded::builtin_terrain_json_size);
-  try {
-    const auto j = nlohmann::json::parse(text);
-    Params p;
-    const std::string first = j.at("first_block").get<std::string>();
-    const std::optional<std::uint32_t> parsed = parse_record_id(first);
-    if (!parsed || *parsed > 0xFFFF)
-      throw std::runtime_error("first_block \"" + first + "\" is not 0xXXYY");
-    const std::uint32_t id = *parsed;
-    p.area.block_x = static_cast<int>((id >> 8) & 0xFF);
-    p.area.block_y = static_cast<int>(id & 0xFF);
-    p.area.blocks = j.at("blocks").get<int>();
-    p.base = j.at("base_height").get<double>();
-    for (const auto& h : j.at("hills")) {
-      p.hills.push_back({h.at("u"), h.at("v"), h.at("radius"), h.at("height")});
-    }
-    for (const auto& h : j.at("lakes")) {
-      p.lakes.push_back({h.at("u"), h.at("v"), h.at("radius"), h.at("depth")});
-    }
-    for (const auto& pt : j.at("valley").at("points")) p.valley.push_back({pt.at(0), pt.at(1)});
-    p.valley_width = j.at("valley").at("width");
-    p.valley_depth = j.at("valley").at("depth");
-    for (const auto& w : j.at("undulation")) {
-      p.waves.push_back({w.at("amplitude"), w.at("wavelength"), w.at("angle")});
-    }
-    p.water = j.at("water_level");
-    p.deep = j.at("deep_water");
-    p.sand = j.at("sand_band");
-    p.snow = j.at("snow_level");
-    p.rock_slope = j.at("rock_slope");
-    p.water_floor = j.at("water_floor_scale");
-    return p;
-  } catch (const std::exception& e) {
-    return Error{ErrorCode::kParse, std::string("data/builtin_terrain.json: ") + e.what()};
-  }
+using nlohmann::json;
+
+Error bad(const std::string& what) {
+  return Error{ErrorCode::kParse, "data/builtin_terrain.json: " + what};
 }
 
-const Result<Params>& params() {
-  static const Result<Params> p = load_params();
+// obj[key] as a number.
+Result<double> number(const json& obj, const char* key, const std::string& where) {
+  const auto it = obj.find(key);
+  if (it == obj.end() || !it->is_number()) return bad(where + key + ": expected a number");
+  return it->get<double>();
+}
+
+// obj[key] as an array, each element read by element(value, "key[i].").
+template <class Element>
+Status each(const json& obj, const char* key, Element element) {
+  const auto it = obj.find(key);
+  if (it == obj.end() || !it->is_array()) return bad(std::string(key) + ": expected an array");
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const std::string where = std::string(key) + "[" + std::to_string(i) + "].";
+    ACLIGHT_TRY(element((*it)[i], where));
+  }
+  return {};
+}
+
+Result<Bump> bump(const json& j, const std::string& where, const char* height_key) {
+  Bump b{};
+  ACLIGHT_TRY_ASSIGN(b.u, number(j, "u", where));
+  ACLIGHT_TRY_ASSIGN(b.v, number(j, "v", where));
+  ACLIGHT_TRY_ASSIGN(b.radius, number(j, "radius", where));
+  ACLIGHT_TRY_ASSIGN(b.height, number(j, height_key, where));
+  return b;
+}
+
+Result<Params> load_params() {
+  const std::string_view text(reinterpret_cast<const char*>(embedded::builtin_terrain_json),
+                              embedded::builtin_terrain_json_size);
+  const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) return bad("not a JSON object");
+  Params p;
+  const auto first = j.find("first_block");
+  const std::optional<std::uint32_t> id = first != j.end() && first->is_string()
+                                              ? parse_record_id(first->get<std::string>())
+                                              : std::nullopt;
+  if (!id || *id > 0xFFFF) return bad("first_block: expected \"0xXXYY\"");
+  p.area.block_x = static_cast<int>((*id >> 8) & 0xFF);
+  p.area.block_y = static_cast<int>(*id & 0xFF);
+  ACLIGHT_TRY_ASSIGN(const double blocks, number(j, "blocks", ""));
+  p.area.blocks = static_cast<int>(blocks);
+  ACLIGHT_TRY_ASSIGN(p.base, number(j, "base_height", ""));
+  ACLIGHT_TRY(each(j, "hills", [&](const json& h, const std::string& where) -> Status {
+    ACLIGHT_TRY_ASSIGN(p.hills.emplace_back(), bump(h, where, "height"));
+    return {};
+  }));
+  ACLIGHT_TRY(each(j, "lakes", [&](const json& h, const std::string& where) -> Status {
+    ACLIGHT_TRY_ASSIGN(p.lakes.emplace_back(), bump(h, where, "depth"));
+    return {};
+  }));
+  const auto valley = j.find("valley");
+  if (valley == j.end() || !valley->is_object()) return bad("valley: expected an object");
+  ACLIGHT_TRY(each(*valley, "points", [&](const json& pt, const std::string& where) -> Status {
+    if (!pt.is_array() || pt.size() != 2 || !pt[0].is_number() || !pt[1].is_number()) {
+      return bad("valley." + where + ": expected [u, v]");
+    }
+    p.valley.push_back({pt[0].get<double>(), pt[1].get<double>()});
+    return {};
+  }));
+  ACLIGHT_TRY_ASSIGN(p.valley_width, number(*valley, "width", "valley."));
+  ACLIGHT_TRY_ASSIGN(p.valley_depth, number(*valley, "depth", "valley."));
+  ACLIGHT_TRY(each(j, "undulation", [&](const json& w, const std::string& where) -> Status {
+    Wave& wave = p.waves.emplace_back();
+    ACLIGHT_TRY_ASSIGN(wave.amplitude, number(w, "amplitude", where));
+    ACLIGHT_TRY_ASSIGN(wave.wavelength, number(w, "wavelength", where));
+    ACLIGHT_TRY_ASSIGN(wave.angle, number(w, "angle", where));
+    return {};
+  }));
+  ACLIGHT_TRY_ASSIGN(p.water, number(j, "water_level", ""));
+  ACLIGHT_TRY_ASSIGN(p.deep, number(j, "deep_water", ""));
+  ACLIGHT_TRY_ASSIGN(p.sand, number(j, "sand_band", ""));
+  ACLIGHT_TRY_ASSIGN(p.snow, number(j, "snow_level", ""));
+  ACLIGHT_TRY_ASSIGN(p.rock_slope, number(j, "rock_slope", ""));
+  ACLIGHT_TRY_ASSIGN(p.water_floor, number(j, "water_floor_scale", ""));
+  return p;
+}
+
+// The parameters, parsed once. They are part of the build: a copy that does not parse stops the
+// program (common/embedded.hpp), as builtin_region() does.
+const Params& params() {
+  static const Params p = detail::embedded_or_die("data/builtin_terrain.json", load_params());
   return p;
 }
 
@@ -130,14 +180,13 @@ std::uint16_t terrain_word(int type) {
 }  // namespace
 
 TerrainArea builtin_terrain_area() {
-  const auto& p = params();
-  return p ? p->area : TerrainArea{};
+  return params().area;
 }
 
 Status validate_terrain_area(const TerrainArea& a) {
   if (a.blocks < 1 || a.blocks > 64) {
     return Error{ErrorCode::kBadValue,
-                 "--blocks " + std::to_string(a.blocks) + " out of range (1..64)"};
+                 "blocks per side " + std::to_string(a.blocks) + " out of range (1..64)"};
   }
   if (a.block_x < 0 || a.block_y < 0 || a.block_x + a.blocks > 255 || a.block_y + a.blocks > 255) {
     return Error{ErrorCode::kBadValue, "blocks " + std::to_string(a.block_x) + "," +
@@ -149,10 +198,8 @@ Status validate_terrain_area(const TerrainArea& a) {
 
 Result<std::vector<Landblock>> builtin_terrain(const TerrainArea& area,
                                                std::span<const float, 256> table) {
-  if (Status st = validate_terrain_area(area); !st) return st.error();
-  const auto& pr = params();
-  if (!pr) return pr.error();
-  const Params& p = *pr;
+  ACLIGHT_TRY(validate_terrain_area(area));
+  const Params& p = params();
   const double extent = area.blocks * 192.0;
   std::vector<Landblock> out;
   for (int bx = 0; bx < area.blocks; ++bx) {
@@ -199,7 +246,7 @@ Result<std::vector<Landblock>> builtin_terrain(const TerrainArea& area,
 }
 
 Result<std::vector<Landblock>> flat_terrain(const TerrainArea& area) {
-  if (Status st = validate_terrain_area(area); !st) return st.error();
+  ACLIGHT_TRY(validate_terrain_area(area));
   std::vector<Landblock> out;
   for (int bx = 0; bx < area.blocks; ++bx) {
     for (int by = 0; by < area.blocks; ++by) {

@@ -1,7 +1,6 @@
 // CLandBlockStruct::generate (spec retail-behaviour §4.3 item 3) followed by the normal pass of
 // calc_lighting (§4.9 steps 1–2).
-#include <cassert>
-
+#include "common/check.hpp"
 #include "terrain/terrain_internal.hpp"
 
 namespace aclight {
@@ -9,7 +8,9 @@ namespace aclight {
 void build_terrain_block(TerrainBlock& out, const Landblock& block,
                          std::span<const float, 256> height_table, int poly_size,
                          BlockDirection trans_dir) {
-  assert(poly_size == 1 || poly_size == 2 || poly_size == 4 || poly_size == 8);
+  // The vertex and cell arrays are sized from 8 / poly_size: any other value indexes past them.
+  ACLIGHT_CHECK(poly_size == 1 || poly_size == 2 || poly_size == 4 || poly_size == 8,
+                "poly_size must be 1, 2, 4 or 8");
   out.block_id = block.id;
   out.poly_size = poly_size;
   out.side_cell_count = 8 / poly_size;

@@ -83,12 +83,10 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
     read_bytes = n * (kLandblockRecordSize + sizeof(Landblock));
     world.stages.push_back({"generate", seconds_since(start), read_bytes});
   } else {
-    auto dat = DatFile::open(source.cell_dat);
-    if (!dat) return dat.error();
-    auto entries = dat->entries();
-    if (!entries) return entries.error();
+    ACLIGHT_TRY_ASSIGN(const DatFile dat, DatFile::open(source.cell_dat));
+    ACLIGHT_TRY_ASSIGN(const std::vector<DatEntry> entries, dat.entries());
     std::vector<DatEntry> blocks;
-    for (const DatEntry& e : *entries) {
+    for (const DatEntry& e : entries) {
       if ((e.id & 0xFFFFu) == 0xFFFFu) blocks.push_back(e);
     }
     if (blocks.empty()) {
@@ -103,7 +101,7 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
         [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
             world.block_ids[i] = blocks[i].id;
-            if (auto st = dat->read_into(blocks[i], records[i]); !st) errors[i] = st.error();
+            if (auto st = dat.read_into(blocks[i], records[i]); !st) errors[i] = st.error();
           }
         },
         report("read", n));

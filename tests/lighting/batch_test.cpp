@@ -353,5 +353,25 @@ TEST(Batch, ScalarLoopsMatchLightVertex) {
   }
 }
 
+// The span sizes guard memory (the kernels write out.size() elements from normals.size() inputs),
+// so a mismatch stops the program in every build, release included, naming the condition.
+TEST(BatchDeathTest, SizeMismatchStopsInEveryBuild) {
+  const FrameLighting f = make_frame_lighting(LightingState{}, LightingModel{});
+  std::vector<Vec3> normals(8, Vec3{0.0f, 0.0f, 1.0f});
+  std::vector<Rgb> rgb(7);
+  std::vector<Rgba8> rgba(9);
+  std::vector<std::uint32_t> packed(8);
+  std::vector<float> x(8), y(8), z(7);
+  EXPECT_DEATH(light_vertices(f, std::span<const Vec3>(normals), std::span<Rgb>(rgb)),
+               "light_vertices.*the normals and the output differ in size");
+  EXPECT_DEATH(light_vertices(f, std::span<const Vec3>(normals), std::span<Rgba8>(rgba)),
+               "the normals and the output differ in size");
+  EXPECT_DEATH(light_vertices_packed(f, packed, std::span<Rgb>(rgb)),
+               "the normals and the output differ in size");
+  std::vector<Rgb> rgb8(8);
+  EXPECT_DEATH(light_vertices(f, NormalsSoA{x, y, z}, std::span<Rgb>(rgb8)),
+               "the normals \\(x, y, z\\) and the output differ in size");
+}
+
 }  // namespace
 }  // namespace aclight

@@ -289,5 +289,14 @@ TEST(TerrainTests, LandCellId) {
   EXPECT_EQ(land_cell_id(0xA9B4FFFFu, 7, 7), 0xA9B40040u);
 }
 
+// The vertex and cell arrays are sized from 8 / poly_size, so any other poly size stops the
+// program in every build instead of indexing past them.
+TEST(TerrainDeathTest, PolySizeOutsideTheLodsStops) {
+  const Landblock flat{};
+  std::array<float, 256> table{};
+  EXPECT_DEATH(build_terrain_block(flat, table, 3), "poly_size must be 1, 2, 4 or 8");
+  EXPECT_DEATH(build_terrain_block(flat, table, 16), "poly_size must be 1, 2, 4 or 8");
+}
+
 }  // namespace
 }  // namespace aclight

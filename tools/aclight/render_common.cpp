@@ -5,12 +5,8 @@
 
 #include <cstdlib>
 
-#include "command.hpp"
-
-#if __has_include("aclight/dat.hpp")
 #include "aclight/dat.hpp"
-#define ACLIGHT_CLI_HAVE_DAT 1
-#endif
+#include "command.hpp"
 
 namespace aclight::cli {
 
@@ -39,7 +35,9 @@ Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
     area.block_x = static_cast<int>(v >> 8);
     area.block_y = static_cast<int>(v & 0xFF);
   }
-  if (Status st = validate_terrain_area(area); !st) return st.error();
+  if (Status st = validate_terrain_area(area); !st) {
+    return Error{st.error().code, "--block/--blocks: " + st.error().message};
+  }
   return area;
 }
 
@@ -54,7 +52,6 @@ Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs&
     if (!blocks) return blocks.error();
     return make_terrain_scene(*blocks, table);
   }
-#ifdef ACLIGHT_CLI_HAVE_DAT
   auto area = area_from(args, 2);
   if (!area) return area.error();
   auto dat = DatFile::open(args.terrain);
@@ -71,10 +68,6 @@ Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs&
     }
   }
   return make_terrain_scene(blocks, region.land_defs.land_height_table);
-#else
-  return Error{ErrorCode::kUnsupported,
-               "--terrain " + args.terrain + ": cell dat reading is not built in"};
-#endif
 }
 
 Result<std::pair<int, int>> parse_size(const std::string& text) {

@@ -1,0 +1,1 @@
+aclight_add_test(test_synthetic synthetic_test.cpp)
