@@ -60,6 +60,10 @@ class ByteReader {
       has_id_ = true;
     }
   }
+  // For records without an id field (a Surface starts with its type flags): the id named in
+  // messages comes from the dat key instead of the first four bytes; 0 names none.
+  ByteReader(std::span<const std::uint8_t> bytes, const char* kind, std::uint32_t id)
+      : bytes_(bytes), kind_(kind), id_(id), has_id_(id != 0) {}
 
   std::size_t offset() const { return pos_; }
   std::size_t remaining() const { return bytes_.size() - pos_; }
@@ -103,6 +107,13 @@ class ByteReader {
   std::uint8_t u8(const char* field) {
     if (!need(1, field)) return 0;
     return bytes_[pos_++];
+  }
+  // n raw bytes (a view into the record; empty after a failure).
+  std::span<const std::uint8_t> raw(std::size_t n, const char* field) {
+    if (!need(n, field)) return {};
+    std::span<const std::uint8_t> v = bytes_.subspan(pos_, n);
+    pos_ += n;
+    return v;
   }
   std::int32_t i32(const char* field) { return static_cast<std::int32_t>(u32(field)); }
   float f32(const char* field) {
