@@ -10,6 +10,7 @@ packages=(
   libhwy-dev                         # SIMD with dynamic dispatch
   nlohmann-json3-dev libcli11-dev zlib1g-dev
   libpng-dev libcairo2-dev fonts-dejavu-core
+  libjpeg62-turbo-dev libsquish-dev  # CUSTOM_RAW_JPEG textures; libsquish: an independent DXT decoder for the tests
   libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL on llvmpipe
   glslang-tools                      # glslangValidator checks every shader
 )
