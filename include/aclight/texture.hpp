@@ -166,5 +166,10 @@ inline constexpr std::uint32_t kMaxTextureSide = 32768;
 // indexed texture without one is an error naming the palette id. Errors name the record id.
 ACLIGHT_API Result<RgbaImage> decode_texture(const RenderSurface& surface, const Palette* palette,
                                              const TextureDecodeOptions& options = {});
+// The same into `image`, reusing its buffer: nothing is allocated when it already holds
+// width × height × 4 bytes (a renderer's staging image, the benchmarks). On error `image` is
+// left as it was.
+ACLIGHT_API Status decode_texture_into(const RenderSurface& surface, const Palette* palette,
+                                       const TextureDecodeOptions& options, RgbaImage& image);
 
 }  // namespace aclight

@@ -45,8 +45,8 @@ std::string name_of(F f) {
 
 }  // namespace
 
-Result<RgbaImage> decode_texture(const RenderSurface& surface, const Palette* palette,
-                                 const TextureDecodeOptions& options) {
+Status decode_texture_into(const RenderSurface& surface, const Palette* palette,
+                           const TextureDecodeOptions& options, RgbaImage& image) {
   const F f = surface.format;
   if (!pixel_format_is_decodable(f)) {
     return Error{
@@ -55,7 +55,10 @@ Result<RgbaImage> decode_texture(const RenderSurface& surface, const Palette* pa
             (pixel_format_bits_per_pixel(f) != 0 ? "holds depth or bump values, not colours"
                                                  : "is a format the client cannot load")};
   }
-  if (f == F::kCustomRawJpeg) return assets::decode_jpeg_texture(surface, options);
+  if (f == F::kCustomRawJpeg) {
+    ACLIGHT_TRY_ASSIGN(image, assets::decode_jpeg_texture(surface, options));
+    return {};
+  }
 
   ACLIGHT_TRY(assets::check_texture_size(surface, surface.width, surface.height, options,
                                          "the record (width, height at byte offset 8)"));
@@ -80,22 +83,28 @@ Result<RgbaImage> decode_texture(const RenderSurface& surface, const Palette* pa
                      std::to_string(24 + surface.data.size()) + ")"};
   }
 
-  RgbaImage image;
   image.width = static_cast<int>(surface.width);
   image.height = static_cast<int>(surface.height);
-  image.rgba.resize(texels * 4);
+  image.rgba.resize(texels * 4);  // every byte is written below
+  std::uint8_t* out = image.rgba.data();
   const std::uint8_t* data = surface.data.data();
   if (is_dxt(f)) {
-    assets::decode_dxt_texels(f, options.dxt_rounding, data, surface.width, surface.height,
-                              image.rgba.data());
+    assets::decode_dxt_texels(f, options.dxt_rounding, data, surface.width, surface.height, out);
   } else if (pixel_format_is_indexed(f)) {
     const std::vector<std::uint32_t> table =
         palette_lookup_table(*palette, options.expand_256_palette);
     assets::decode_indexed_texels(f == F::kIndex16, data, texels, table, options.clipmap,
-                                  options.out_of_range_color, image.rgba.data());
+                                  options.out_of_range_color, out);
   } else {
-    assets::decode_mask_texels(f, options.lscape_byte_order, data, texels, image.rgba.data());
+    assets::decode_mask_texels(f, options.lscape_byte_order, data, texels, out);
   }
+  return {};
+}
+
+Result<RgbaImage> decode_texture(const RenderSurface& surface, const Palette* palette,
+                                 const TextureDecodeOptions& options) {
+  RgbaImage image;
+  ACLIGHT_TRY(decode_texture_into(surface, palette, options, image));
   return image;
 }
 

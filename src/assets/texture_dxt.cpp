@@ -16,42 +16,12 @@
 // DXT2/DXT4 (premultiplied) decode as DXT3/DXT5: D3D9 returns the stored colours.
 #include <algorithm>
 
+#include "assets/dxt_colour.hpp"
 #include "assets/texture_internal.hpp"
 
 namespace aclight::assets {
 
 namespace {
-
-struct Rgb {
-  std::uint32_t r, g, b;
-};
-
-Rgb widen_565(std::uint16_t c) {
-  const std::uint32_t r5 = c >> 11, g6 = (c >> 5) & 63u, b5 = c & 31u;
-  return {(r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2)};
-}
-
-std::uint32_t word(std::uint32_t r, std::uint32_t g, std::uint32_t b, std::uint32_t a) {
-  return r | (g << 8) | (b << 16) | (a << 24);
-}
-
-// The four colours of a colour block as RGBA words. `dxt1` allows the three-colour mode.
-void colour_table(const std::uint8_t* block, bool dxt1, std::uint32_t half, std::uint32_t third,
-                  std::uint32_t out[4]) {
-  const std::uint16_t c0 = detail::load_u16_le(block), c1 = detail::load_u16_le(block + 2);
-  const Rgb a = widen_565(c0), b = widen_565(c1);
-  out[0] = word(a.r, a.g, a.b, 255);
-  out[1] = word(b.r, b.g, b.b, 255);
-  if (!dxt1 || c0 > c1) {
-    out[2] = word((2 * a.r + b.r + third) / 3, (2 * a.g + b.g + third) / 3,
-                  (2 * a.b + b.b + third) / 3, 255);
-    out[3] = word((a.r + 2 * b.r + third) / 3, (a.g + 2 * b.g + third) / 3,
-                  (a.b + 2 * b.b + third) / 3, 255);
-  } else {
-    out[2] = word((a.r + b.r + half) / 2, (a.g + b.g + half) / 2, (a.b + b.b + half) / 2, 255);
-    out[3] = 0;  // transparent black
-  }
-}
 
 // The 16 alphas of a DXT3 (explicit) or DXT5 (interpolated) alpha block, in texel order.
 void explicit_alphas(const std::uint8_t* block, std::uint8_t alpha[16]) {
@@ -76,44 +46,82 @@ void interpolated_alphas(const std::uint8_t* block, bool nearest, std::uint8_t a
   for (int t = 0; t < 16; ++t) alpha[t] = static_cast<std::uint8_t>(table[(bits >> (3 * t)) & 7u]);
 }
 
-}  // namespace
+enum class Kind { kDxt1, kDxt3, kDxt5 };
 
-void decode_dxt_texels(PixelFormat format, DxtRounding rounding, const std::uint8_t* data,
-                       std::uint32_t width, std::uint32_t height, std::uint8_t* out) {
-  const bool dxt1 = format == PixelFormat::kDxt1;
-  const bool dxt5 = format == PixelFormat::kDxt4 || format == PixelFormat::kDxt5;
-  const bool nearest = rounding == DxtRounding::kNearest;
+// All blocks of the image, specialised per kind so that the full-block path has no tests in
+// its inner loop; blocks cut by the right or bottom edge (sizes not a multiple of 4) are written
+// texel by texel.
+// `partial_only`: the whole blocks are already decoded (texture_dxt1_ssse3.cpp); only the
+// blocks cut by the edges remain.
+template <Kind K>
+void decode_blocks(const std::uint8_t* data, std::uint32_t width, std::uint32_t height,
+                   bool nearest, bool partial_only, std::uint8_t* out) {
+  constexpr std::size_t kBlockBytes = K == Kind::kDxt1 ? 8 : 16;
   const std::uint32_t half = nearest ? 1 : 0, third = nearest ? 1 : 0;
-  const std::uint64_t block_bytes = dxt_block_bytes(format);
   const std::uint32_t bw = (width + 3) / 4, bh = (height + 3) / 4;
   const std::size_t row_bytes = std::size_t{width} * 4;
   std::uint32_t colours[4];
   std::uint8_t alpha[16];
   for (std::uint32_t by = 0; by < bh; ++by) {
-    for (std::uint32_t bx = 0; bx < bw; ++bx, data += block_bytes) {
-      const std::uint8_t* colour_block = dxt1 ? data : data + 8;
-      colour_table(colour_block, dxt1, half, third, colours);
+    std::uint8_t* block_row = out + std::size_t{by} * 4 * row_bytes;
+    const std::uint32_t ny = std::min(4u, height - by * 4);
+    for (std::uint32_t bx = 0; bx < bw; ++bx, data += kBlockBytes) {
+      const std::uint32_t nx = std::min(4u, width - bx * 4);
+      if (partial_only && nx == 4 && ny == 4) continue;
+      const std::uint8_t* colour_block = K == Kind::kDxt1 ? data : data + 8;
+      colour_table(colour_block, K == Kind::kDxt1, half, third, colours);
       const std::uint32_t indices = detail::load_u32_le(colour_block + 4);
-      if (!dxt1) {
-        if (dxt5) {
-          interpolated_alphas(data, nearest, alpha);
-        } else {
-          explicit_alphas(data, alpha);
+      if constexpr (K == Kind::kDxt3) explicit_alphas(data, alpha);
+      if constexpr (K == Kind::kDxt5) interpolated_alphas(data, nearest, alpha);
+      std::uint8_t* block_out = block_row + std::size_t{bx} * 16;
+      if (nx == 4 && ny == 4) {
+        // Each texel is stored on its own: assembling a row in a local array and copying it
+        // out as 16 bytes stalls on store-to-load forwarding.
+        for (std::uint32_t y = 0; y < 4; ++y) {
+          const std::uint32_t row = indices >> (8 * y);
+          std::uint8_t* p = block_out + y * row_bytes;
+          for (std::uint32_t x = 0; x < 4; ++x) {
+            std::uint32_t w = colours[(row >> (2 * x)) & 3u];
+            if constexpr (K != Kind::kDxt1) {
+              w = (w & 0x00FFFFFFu) | (std::uint32_t{alpha[4 * y + x]} << 24);
+            }
+            store_rgba_word(p + 4 * x, w);
+          }
         }
+        continue;
       }
-      const std::uint32_t x0 = bx * 4, y0 = by * 4;
-      const std::uint32_t nx = std::min(4u, width - x0), ny = std::min(4u, height - y0);
-      std::uint8_t* block_out = out + std::size_t{y0} * row_bytes + std::size_t{x0} * 4;
       for (std::uint32_t y = 0; y < ny; ++y) {
-        std::uint8_t* p = block_out + y * row_bytes;
         for (std::uint32_t x = 0; x < nx; ++x) {
           const std::uint32_t t = 4 * y + x;
           std::uint32_t w = colours[(indices >> (2 * t)) & 3u];
-          if (!dxt1) w = (w & 0x00FFFFFFu) | (std::uint32_t{alpha[t]} << 24);
-          store_rgba_word(p + 4 * x, w);
+          if constexpr (K != Kind::kDxt1) w = (w & 0x00FFFFFFu) | (std::uint32_t{alpha[t]} << 24);
+          store_rgba_word(block_out + y * row_bytes + 4 * x, w);
         }
       }
     }
+  }
+}
+
+}  // namespace
+
+void decode_dxt_texels(PixelFormat format, DxtRounding rounding, const std::uint8_t* data,
+                       std::uint32_t width, std::uint32_t height, std::uint8_t* out,
+                       bool allow_simd) {
+  const bool nearest = rounding == DxtRounding::kNearest;
+  switch (format) {
+    case PixelFormat::kDxt1: {
+      const bool done =
+          allow_simd && decode_dxt1_whole_blocks_ssse3(data, width, height, nearest, out);
+      decode_blocks<Kind::kDxt1>(data, width, height, nearest, done, out);
+      break;
+    }
+    case PixelFormat::kDxt2:
+    case PixelFormat::kDxt3:
+      decode_blocks<Kind::kDxt3>(data, width, height, nearest, false, out);
+      break;
+    default:
+      decode_blocks<Kind::kDxt5>(data, width, height, nearest, false, out);
+      break;
   }
 }
 

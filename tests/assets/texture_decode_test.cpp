@@ -190,6 +190,30 @@ TEST(TextureDecode, OutOfRangeIndexGetsTheConfiguredErrorColour) {
   EXPECT_EQ(decode(s, &kTwoColours, o), (std::vector<Px>{{16, 32, 48, 128}}));
 }
 
+TEST(TextureDecode, LargeIndex16UsesTheSameRules) {
+  // From 2^20 texels on, the lookup table covers every u16 index (texture_indexed.cpp); the
+  // rules must not change. 1024 × 1024 texels cycling through 0, 1, 5 and 0xFFFF against the
+  // two-colour palette: black, orange, then two indices past its end → the error colour.
+  // Clipmap: 0, 1 and 5 are below 8 → transparent; 0xFFFF → the error colour.
+  RenderSurface s{0x06000101u, 0, 1024, 1024, PixelFormat::kIndex16, {}, 0x04000001u};
+  const std::uint16_t cycle[4] = {0, 1, 5, 0xFFFF};
+  for (int i = 0; i < 1024 * 1024; ++i) {
+    s.data.push_back(static_cast<std::uint8_t>(cycle[i % 4]));
+    s.data.push_back(static_cast<std::uint8_t>(cycle[i % 4] >> 8));
+  }
+  const std::vector<Px> plain{
+      {0, 0, 0, 255}, {255, 128, 0, 255}, {255, 0, 255, 255}, {255, 0, 255, 255}};
+  const std::vector<Px> clip{{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {255, 0, 255, 255}};
+  TextureDecodeOptions clipmap;
+  clipmap.clipmap = true;
+  for (const auto& [options, expected] :
+       {std::pair{TextureDecodeOptions{}, plain}, std::pair{clipmap, clip}}) {
+    const auto px = decode(s, &kTwoColours, options);
+    ASSERT_EQ(px.size(), 1024u * 1024u);
+    for (std::size_t i = 0; i < px.size(); ++i) ASSERT_EQ(px[i], expected[i % 4]) << i;
+  }
+}
+
 TEST(TextureDecode, MissingPaletteIsAnErrorNamingThePaletteAndOffset) {
   const RenderSurface s = surface(PixelFormat::kIndex16, 2, 1, "00 00 01 00", 0x04000001u);
   auto img = decode_texture(s, nullptr);

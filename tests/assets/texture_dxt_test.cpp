@@ -11,6 +11,7 @@
 
 #include "aclight/texture.hpp"
 #include "assets/hex_bytes.hpp"
+#include "assets/texture_internal.hpp"
 
 namespace aclight {
 namespace {
@@ -141,6 +142,22 @@ TEST(TextureDxt, BlocksAreRowMajorAndPartialBlocksCrop) {
   auto img = decode_texture(s, nullptr);
   ASSERT_FALSE(img.ok());
   EXPECT_NE(img.error().message.find("needs 32"), std::string::npos) << img.error().message;
+}
+
+TEST(TextureDxt, VectorPathGivesTheScalarPathsBytes) {
+  // texture_dxt1_ssse3.cpp decodes whole DXT1 blocks where the CPU allows; it must match the
+  // scalar decoder byte for byte, in both rounding modes, including the edge blocks of a size
+  // that is not a multiple of 4 (decoded by the scalar path after the vector one).
+  std::mt19937 rng(99);
+  const std::uint32_t w = 70, h = 38;  // 18 × 10 blocks, the last column and row partial
+  std::vector<std::uint8_t> data(18 * 10 * 8);
+  for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+  for (DxtRounding r : {DxtRounding::kNearest, DxtRounding::kTruncate}) {
+    std::vector<std::uint8_t> vector_out(w * h * 4, 1), scalar_out(w * h * 4, 2);
+    assets::decode_dxt_texels(PixelFormat::kDxt1, r, data.data(), w, h, vector_out.data(), true);
+    assets::decode_dxt_texels(PixelFormat::kDxt1, r, data.data(), w, h, scalar_out.data(), false);
+    EXPECT_EQ(vector_out, scalar_out);
+  }
 }
 
 // libsquish, block by block, against decode_texture for random blocks.
