@@ -95,6 +95,11 @@ struct LoadedSurface {
 ACLIGHT_API LoadedSurface load_surface(const Surface& surface, const RecordReader& read,
                                        const SurfaceLoadOptions& options = {});
 
+// What texture stage 0 samples: the 1 × 1 swatch of a solid surface (or of one whose texture
+// failed to load), a decoded texture, or one combined from P8/INDEX16 through a palette (its
+// clipmap alpha reference differs).
+enum class SurfaceColorSource : std::uint8_t { kSolidColor, kTexture, kPaletteTexture };
+
 // Direct3D blend factors the retail surfaces use.
 enum class BlendFactor : std::uint8_t { kZero, kOne, kSrcAlpha, kInvSrcAlpha };
 
@@ -103,6 +108,7 @@ enum class BlendFactor : std::uint8_t { kZero, kOne, kSrcAlpha, kInvSrcAlpha };
 // (a solid surface's is its 1 × 1 swatch).
 struct SurfaceRenderState {
   std::uint32_t type = 0;  // t = type | kSurfaceGouraud, the value every test below reads
+  SurfaceColorSource color_source = SurfaceColorSource::kSolidColor;
   bool blend = false;
   BlendFactor src_blend = BlendFactor::kOne;
   BlendFactor dst_blend = BlendFactor::kZero;
@@ -120,10 +126,10 @@ struct SurfaceStateSwitches {
   bool skip_chk = false;          // the client's global that makes step (f) always apply
 };
 
-// `type` is the loaded type (LoadedSurface::surface.type); `palette_texture` picks the clipmap
-// alpha reference (100 for palette-combined textures, else 200).
+// `type` is the loaded type (LoadedSurface::surface.type); `source` also picks the clipmap
+// alpha reference (100 for a palette-combined texture, else 200).
 ACLIGHT_API SurfaceRenderState surface_render_state(std::uint32_t type, float translucency,
-                                                    float luminosity, bool palette_texture,
+                                                    float luminosity, SurfaceColorSource source,
                                                     const SurfaceStateSwitches& switches = {});
 ACLIGHT_API SurfaceRenderState surface_render_state(const LoadedSurface& loaded,
                                                     const SurfaceStateSwitches& switches = {});

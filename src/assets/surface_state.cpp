@@ -18,12 +18,13 @@
 namespace aclight {
 
 SurfaceRenderState surface_render_state(std::uint32_t type, float translucency, float luminosity,
-                                        bool palette_texture,
+                                        SurfaceColorSource source,
                                         const SurfaceStateSwitches& switches) {
   using B = BlendFactor;
   SurfaceRenderState s;
   const std::uint32_t t = type | kSurfaceGouraud;
   s.type = t;
+  s.color_source = source;
   const bool additive = (t & kSurfaceAdditive) != 0;
   if ((t & kSurfaceAlpha) || switches.clipmap_override) {  // a
     s.blend = true;
@@ -50,7 +51,7 @@ SurfaceRenderState surface_render_state(std::uint32_t type, float translucency, 
     }
     s.blend = true;
     s.alpha_test = true;
-    s.alpha_ref = palette_texture ? 100 : 200;
+    s.alpha_ref = source == SurfaceColorSource::kPaletteTexture ? 100 : 200;
   }
   if (t & kSurfaceTranslucent) {  // f
     if (!chosen || s.alpha_test || switches.skip_chk) {
@@ -71,8 +72,11 @@ SurfaceRenderState surface_render_state(std::uint32_t type, float translucency, 
 
 SurfaceRenderState surface_render_state(const LoadedSurface& loaded,
                                         const SurfaceStateSwitches& switches) {
+  const SurfaceColorSource source = !loaded.textured         ? SurfaceColorSource::kSolidColor
+                                    : loaded.palette_texture ? SurfaceColorSource::kPaletteTexture
+                                                             : SurfaceColorSource::kTexture;
   return surface_render_state(loaded.surface.type, loaded.surface.translucency,
-                              loaded.surface.luminosity, loaded.palette_texture, switches);
+                              loaded.surface.luminosity, source, switches);
 }
 
 }  // namespace aclight

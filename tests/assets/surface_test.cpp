@@ -15,6 +15,9 @@
 namespace aclight {
 namespace {
 
+constexpr SurfaceColorSource kTex = SurfaceColorSource::kTexture;
+constexpr SurfaceColorSource kPal = SurfaceColorSource::kPaletteTexture;
+
 // docs/assets.md worked examples.
 const char* kTextured =
     "02 00 00 00  01 00 00 05  00 00 00 00  00 00 00 00  00 00 00 00  00 00 80 3F";
@@ -256,7 +259,7 @@ TEST(SurfaceLoad, SolidSwatchIgnoresTheColoursAlpha) {
 
 // The table of docs/assets.md "Drawing a Surface", row by row.
 TEST(SurfaceState, OpaqueSurfaceDrawsWithoutBlending) {
-  const SurfaceRenderState s = surface_render_state(kSurfaceBase1Image, 0, 0, false);
+  const SurfaceRenderState s = surface_render_state(kSurfaceBase1Image, 0, 0, kTex);
   EXPECT_EQ(s.type, kSurfaceBase1Image | kSurfaceGouraud);
   EXPECT_FALSE(s.blend);
   EXPECT_EQ(s.src_blend, BlendFactor::kOne);
@@ -271,22 +274,22 @@ TEST(SurfaceState, OpaqueSurfaceDrawsWithoutBlending) {
 TEST(SurfaceState, AlphaInvAlphaAndAdditive) {
   // (a) ALPHA: SRCALPHA, INVSRCALPHA; with ADDITIVE: SRCALPHA, ONE. Blended, no alpha test →
   // no depth writes.
-  auto a = surface_render_state(kSurfaceAlpha, 0, 0, false);
+  auto a = surface_render_state(kSurfaceAlpha, 0, 0, kTex);
   EXPECT_TRUE(a.blend);
   EXPECT_EQ(a.src_blend, BlendFactor::kSrcAlpha);
   EXPECT_EQ(a.dst_blend, BlendFactor::kInvSrcAlpha);
   EXPECT_FALSE(a.depth_write);
-  auto aa = surface_render_state(kSurfaceAlpha | kSurfaceAdditive, 0, 0, false);
+  auto aa = surface_render_state(kSurfaceAlpha | kSurfaceAdditive, 0, 0, kTex);
   EXPECT_EQ(aa.dst_blend, BlendFactor::kOne);
   EXPECT_FALSE(aa.fog_alpha);
   // (b) INVALPHA: INVSRCALPHA, SRCALPHA; with ADDITIVE: INVSRCALPHA, ONE.
-  auto b = surface_render_state(kSurfaceInvAlpha, 0, 0, false);
+  auto b = surface_render_state(kSurfaceInvAlpha, 0, 0, kTex);
   EXPECT_EQ(b.src_blend, BlendFactor::kInvSrcAlpha);
   EXPECT_EQ(b.dst_blend, BlendFactor::kSrcAlpha);
-  auto ba = surface_render_state(kSurfaceInvAlpha | kSurfaceAdditive, 0, 0, false);
+  auto ba = surface_render_state(kSurfaceInvAlpha | kSurfaceAdditive, 0, 0, kTex);
   EXPECT_EQ(ba.dst_blend, BlendFactor::kOne);
   // (c) ADDITIVE alone: ONE, ONE, and fog alpha off.
-  auto c = surface_render_state(kSurfaceAdditive, 0, 0, false);
+  auto c = surface_render_state(kSurfaceAdditive, 0, 0, kTex);
   EXPECT_TRUE(c.blend);
   EXPECT_EQ(c.src_blend, BlendFactor::kOne);
   EXPECT_EQ(c.dst_blend, BlendFactor::kOne);
@@ -294,7 +297,7 @@ TEST(SurfaceState, AlphaInvAlphaAndAdditive) {
   // The override forces (a) on a surface without the ALPHA bit.
   SurfaceStateSwitches over;
   over.clipmap_override = true;
-  auto o = surface_render_state(kSurfaceBase1Image, 0, 0, false, over);
+  auto o = surface_render_state(kSurfaceBase1Image, 0, 0, kTex, over);
   EXPECT_EQ(o.src_blend, BlendFactor::kSrcAlpha);
   EXPECT_EQ(o.dst_blend, BlendFactor::kInvSrcAlpha);
 }
@@ -302,16 +305,16 @@ TEST(SurfaceState, AlphaInvAlphaAndAdditive) {
 TEST(SurfaceState, ClipmapAlphaTest) {
   // (e) alone: ONE, INVSRCALPHA, alpha test GREATEREQUAL 100 for a palette texture, 200 else;
   // alpha-tested → depth writes stay on.
-  auto p = surface_render_state(kSurfaceBase1ClipMap, 0, 0, true);
+  auto p = surface_render_state(kSurfaceBase1ClipMap, 0, 0, kPal);
   EXPECT_TRUE(p.blend);
   EXPECT_EQ(p.src_blend, BlendFactor::kOne);
   EXPECT_EQ(p.dst_blend, BlendFactor::kInvSrcAlpha);
   EXPECT_TRUE(p.alpha_test);
   EXPECT_EQ(p.alpha_ref, 100);
   EXPECT_TRUE(p.depth_write);
-  EXPECT_EQ(surface_render_state(kSurfaceBase1ClipMap, 0, 0, false).alpha_ref, 200);
+  EXPECT_EQ(surface_render_state(kSurfaceBase1ClipMap, 0, 0, kTex).alpha_ref, 200);
   // With ALPHA first, (e) keeps (a)'s factors and adds the test.
-  auto a = surface_render_state(kSurfaceBase1ClipMap | kSurfaceAlpha, 0, 0, true);
+  auto a = surface_render_state(kSurfaceBase1ClipMap | kSurfaceAlpha, 0, 0, kPal);
   EXPECT_EQ(a.src_blend, BlendFactor::kSrcAlpha);
   EXPECT_EQ(a.dst_blend, BlendFactor::kInvSrcAlpha);
   EXPECT_TRUE(a.alpha_test);
@@ -319,34 +322,34 @@ TEST(SurfaceState, ClipmapAlphaTest) {
 
 TEST(SurfaceState, Translucent) {
   // (f) alone: SRCALPHA, INVSRCALPHA, vertex alpha trunc(0.75·255) = 191, no depth writes.
-  auto t = surface_render_state(kSurfaceTranslucent, 0.25f, 0, false);
+  auto t = surface_render_state(kSurfaceTranslucent, 0.25f, 0, kTex);
   EXPECT_TRUE(t.blend);
   EXPECT_EQ(t.src_blend, BlendFactor::kSrcAlpha);
   EXPECT_EQ(t.dst_blend, BlendFactor::kInvSrcAlpha);
   EXPECT_EQ(t.vertex_alpha, 191);
   EXPECT_FALSE(t.depth_write);
   // Translucent clipmap: (f) turns the alpha test off again.
-  auto tc = surface_render_state(kSurfaceTranslucent | kSurfaceBase1ClipMap, 0.5f, 0, true);
+  auto tc = surface_render_state(kSurfaceTranslucent | kSurfaceBase1ClipMap, 0.5f, 0, kPal);
   EXPECT_FALSE(tc.alpha_test);
   EXPECT_EQ(tc.src_blend, BlendFactor::kSrcAlpha);
   EXPECT_EQ(tc.dst_blend, BlendFactor::kInvSrcAlpha);
   EXPECT_EQ(tc.vertex_alpha, 127);
   // Translucent additive: (c) chose ONE, ONE and there is no alpha test, so (f) keeps them...
-  auto ta = surface_render_state(kSurfaceTranslucent | kSurfaceAdditive, 0.5f, 0, false);
+  auto ta = surface_render_state(kSurfaceTranslucent | kSurfaceAdditive, 0.5f, 0, kTex);
   EXPECT_EQ(ta.src_blend, BlendFactor::kOne);
   EXPECT_EQ(ta.dst_blend, BlendFactor::kOne);
   // ... unless skipChk is set.
   SurfaceStateSwitches skip;
   skip.skip_chk = true;
-  auto tas = surface_render_state(kSurfaceTranslucent | kSurfaceAdditive, 0.5f, 0, false, skip);
+  auto tas = surface_render_state(kSurfaceTranslucent | kSurfaceAdditive, 0.5f, 0, kTex, skip);
   EXPECT_EQ(tas.src_blend, BlendFactor::kSrcAlpha);
   EXPECT_EQ(tas.dst_blend, BlendFactor::kInvSrcAlpha);
   // Vertex alpha needs the bit: translucency without it keeps 255.
-  EXPECT_EQ(surface_render_state(kSurfaceBase1Image, 0.5f, 0, false).vertex_alpha, 255);
+  EXPECT_EQ(surface_render_state(kSurfaceBase1Image, 0.5f, 0, kTex).vertex_alpha, 255);
 }
 
 TEST(SurfaceState, LuminosityBecomesEmissive) {
-  auto l = surface_render_state(kSurfaceBase1Image, 0, 0.75f, false);
+  auto l = surface_render_state(kSurfaceBase1Image, 0, 0.75f, kTex);
   EXPECT_TRUE(l.emissive);
   EXPECT_EQ(l.luminosity, 0.75f);
 }
@@ -360,10 +363,20 @@ TEST(SurfaceState, FromALoadedSurface) {
   s.texture_id = 0x05000001u;
   const LoadedSurface l = load_surface(s, r.reader());
   EXPECT_EQ(surface_render_state(l).alpha_ref, 100);
+  EXPECT_EQ(surface_render_state(l).color_source, SurfaceColorSource::kPaletteTexture);
   s.translucency = 0.5f;
   const LoadedSurface t = load_surface(s, r.reader());
   EXPECT_FALSE(surface_render_state(t).alpha_test);
   EXPECT_EQ(surface_render_state(t).vertex_alpha, 127);
+  // A solid surface, and a textured one whose texture is missing, sample their swatch.
+  Surface solid;
+  solid.type = kSurfaceBase1Solid;
+  EXPECT_EQ(surface_render_state(load_surface(solid, r.reader())).color_source,
+            SurfaceColorSource::kSolidColor);
+  s.texture_id = 0x05000042u;
+  const LoadedSurface broken = load_surface(s, r.reader());
+  EXPECT_EQ(surface_render_state(broken).color_source, SurfaceColorSource::kSolidColor);
+  EXPECT_EQ(surface_render_state(broken).alpha_ref, 0);  // translucent: the test is off
 }
 
 }  // namespace
