@@ -14,7 +14,7 @@
 #include "aclight/surface.hpp"
 #include "aclight/texture.hpp"
 #include "assets/hex_bytes.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {

@@ -7,9 +7,10 @@
 #include <optional>
 
 #include "aclight/dat.hpp"
+#include "aclight/file_io.hpp"
 #include "aclight/image.hpp"
+#include "aclight/record_id.hpp"
 #include "command.hpp"
-#include "dat_args.hpp"
 #include "texture_export.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
@@ -34,7 +35,7 @@ int run(const Args& a) {
   if (a.sheet.empty() && a.id.empty()) return usage("ID is required with -o and --png");
   std::optional<std::uint32_t> id;
   if (!a.id.empty()) {
-    id = aclight::cli::parse_record_id(a.id);
+    id = aclight::parse_record_id(a.id);
     if (!id) return usage("ID \"" + a.id + "\" is not a 32-bit hex (0x...) or decimal id");
   }
   auto dat = aclight::DatFile::open(a.path);
@@ -48,7 +49,7 @@ int run(const Args& a) {
     aclight::Status s = aclight::write_file_atomic(a.out, *bytes);
     if (!s) return aclight::cli::fail(s.error());
     std::cerr << "aclight: wrote " << bytes->size() << " bytes of record "
-              << aclight::cli::hex_id(*id) << " to " << a.out << "\n";
+              << aclight::format_record_id(*id) << " to " << a.out << "\n";
     return 0;
   }
 
@@ -67,7 +68,7 @@ int run(const Args& a) {
     aclight::Status s = aclight::write_png_rgba(a.png, *image);
     if (!s) return aclight::cli::fail(s.error());
     std::cerr << "aclight: wrote " << image->width << " x " << image->height << " PNG of record "
-              << aclight::cli::hex_id(*id) << " to " << a.png << "\n";
+              << aclight::format_record_id(*id) << " to " << a.png << "\n";
     return 0;
   }
   std::size_t count = 0;

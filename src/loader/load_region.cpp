@@ -1,22 +1,25 @@
 // load_region: a REGION argument (DESIGN.md "Command line"). Decided by content, not by name:
-//   "builtin"                    -> builtin_region() (the embedded default, src/sky)
+//   "builtin"                    -> builtin_region() (the embedded default)
 //   DAT magic at 0x140 or 0x12C  -> record 0x13000000 of that dat (inflated if compressed)
 //   first u32 = 0x13xxxxxx and version 3 after it -> a raw Region record (`region --encode`)
 //   anything else                -> region JSON
+#include "aclight/load_region.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
 #include "aclight/dat.hpp"
+#include "aclight/file_io.hpp"
 #include "aclight/json.hpp"
-#include "aclight/region.hpp"
+#include "common/bytes.hpp"
 
 namespace aclight {
 
 namespace {
 
 std::uint32_t u32_at(const std::vector<std::uint8_t>& b, std::size_t at) {
-  return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (std::uint32_t{b[at + 3]} << 24);
+  return detail::load_u32_le(b.data() + at);
 }
 
 bool has_dat_magic(const std::vector<std::uint8_t>& b) {
