@@ -1,8 +1,9 @@
 // Geometry value types the asset records share (docs/assets.md "Shared structures"): texture
-// coordinates, quaternions (stored w first), frames, planes, spheres, cylinders and placed static
+// coordinates, quaternions (stored w first), frames, spheres, cylinders and placed static
 // objects, plus the frame maths the retail client uses to place parts (Frame::cache,
-// Frame::combine). Vec3 comes from aclight/types.hpp. Every struct is a plain aggregate whose
-// defaults are the identity (unit quaternion, zero origin), so records are easy to build by hand.
+// Frame::combine). Vec3 and Plane (n·p + d = 0) come from aclight/types.hpp. Every struct is a
+// plain aggregate whose defaults are the identity (unit quaternion, zero origin), so records are
+// easy to build by hand.
 #pragma once
 
 #include <array>
@@ -30,13 +31,6 @@ struct Frame {
   Vec3 origin;
   Quaternion orientation;
   friend bool operator==(const Frame&, const Frame&) = default;
-};
-
-// A point p lies on the plane when normal·p + d = 0.
-struct Plane {
-  Vec3 normal;
-  float d = 0.0f;
-  friend bool operator==(const Plane&, const Plane&) = default;
 };
 
 struct Sphere {

@@ -47,13 +47,6 @@ BlockOrient block_orient(int dx, int dy);
 std::uint32_t split_hash(std::uint32_t gx, std::uint32_t gy);
 bool sw_to_ne_cut(std::uint32_t gx, std::uint32_t gy);
 
-// CPolygon's plane: unit normal N and offset d with N·p + d = 0 (spec §4.7).
-struct Plane {
-  Vec3 n;
-  float d = 0.0f;
-  friend bool operator==(const Plane&, const Plane&) = default;
-};
-
 // make_plane for a triangle, with the double/float storage points of spec §4.7 item 2.
 Plane make_plane(Vec3 v0, Vec3 v1, Vec3 v2);
 

@@ -10,6 +10,14 @@ struct Vec3 {
   friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
+// CPolygon's plane: unit normal N and offset d with N·p + d = 0 (spec §4.7). Terrain triangles,
+// asset polygons and BSP nodes share it.
+struct Plane {
+  Vec3 n;
+  float d = 0.0f;
+  friend bool operator==(const Plane&, const Plane&) = default;
+};
+
 // A colour as the retail client stores it: RGBAUnion, the 32-bit word 0xAARRGGBB
 // (spec retail-behaviour §0.2; bytes in file order b, g, r, a). Channels are unsigned 0..255.
 struct Color8 {

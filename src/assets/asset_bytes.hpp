@@ -150,7 +150,7 @@ inline Frame read_frame(ByteReader& r, const char* field) {
 }
 inline Plane read_plane(ByteReader& r, const char* field) {
   Plane p;
-  p.normal = read_vec3(r, field);
+  p.n = read_vec3(r, field);
   p.d = r.f32(field);
   return p;
 }
@@ -184,7 +184,7 @@ inline void write_frame(ByteWriter& w, const Frame& f) {
   write_quaternion(w, f.orientation);
 }
 inline void write_plane(ByteWriter& w, const Plane& p) {
-  write_vec3(w, p.normal);
+  write_vec3(w, p.n);
   w.f32(p.d);
 }
 inline void write_sphere(ByteWriter& w, const Sphere& s) {

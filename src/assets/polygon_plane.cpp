@@ -25,11 +25,11 @@ Plane polygon_plane(std::span<const Vertex> vertices, const Polygon& polygon) {
   const float len = std::sqrt(sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
   if (!(len > 0.0f)) return {};
   Plane plane;
-  plane.normal = Vec3{sum.x / len, sum.y / len, sum.z / len};
+  plane.n = Vec3{sum.x / len, sum.y / len, sum.z / len};
   float dot_sum = 0.0f;
   for (std::uint16_t id : polygon.vertex_ids) {
     const Vec3 v = vertices[id].position;
-    dot_sum += plane.normal.x * v.x + plane.normal.y * v.y + plane.normal.z * v.z;
+    dot_sum += plane.n.x * v.x + plane.n.y * v.y + plane.n.z * v.z;
   }
   plane.d = -(dot_sum / static_cast<float>(n));
   return plane;

@@ -1,1 +1,2 @@
 aclight_add_test(test_assets asset_type_test.cpp)
+aclight_add_test(test_assets_geometry gfxobj_test.cpp bsp_test.cpp setup_test.cpp environment_test.cpp env_cell_test.cpp landblock_info_test.cpp triangulate_test.cpp show_geometry_cli_test.cpp)
