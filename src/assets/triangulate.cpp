@@ -1,5 +1,7 @@
 // Polygons to per-surface triangle lists, as retail builds a GfxObj's or EnvCell's mesh
 // (D3DPolyRender::ConstructMesh, copyVert; docs/assets.md "Polygons and triangles").
+#include <algorithm>
+
 #include "aclight/environment.hpp"
 #include "aclight/gfxobj.hpp"
 #include "aclight/polygon.hpp"
@@ -39,8 +41,10 @@ void emit_face(std::span<const Vertex> vertices, const Polygon& p,
 
 TriangleMesh triangulate(std::span<const Vertex> vertices, std::span<const Polygon> polygons,
                          std::size_t num_surfaces, const TriangulateOptions& options) {
-  std::vector<SurfaceTriangles> by_surface(num_surfaces);
-  std::vector<bool> used(num_surfaces, false);
+  // Surface indices are i16 in the file, so at most 32768 subsets whatever num_surfaces says.
+  const std::size_t slots = std::min<std::size_t>(num_surfaces, 32768);
+  std::vector<SurfaceTriangles> by_surface(slots);
+  std::vector<bool> used(slots, false);
   TriangleMesh mesh;
   for (const Polygon& p : polygons) {
     bool vertices_ok = true;
@@ -66,7 +70,7 @@ TriangleMesh triangulate(std::span<const Vertex> vertices, std::span<const Polyg
       face(p.neg_surface, p.neg_uv_indices, true, options.reverse_both_sides_back_face);
     }
   }
-  for (std::size_t s = 0; s < num_surfaces; ++s) {
+  for (std::size_t s = 0; s < slots; ++s) {
     if (!used[s]) continue;
     by_surface[s].surface_index = static_cast<std::int32_t>(s);
     mesh.subsets.push_back(std::move(by_surface[s]));
