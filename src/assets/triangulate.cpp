@@ -46,6 +46,22 @@ TriangleMesh triangulate(std::span<const Vertex> vertices, std::span<const Polyg
   std::vector<SurfaceTriangles> by_surface(slots);
   std::vector<bool> used(slots, false);
   TriangleMesh mesh;
+  // Corner counts per surface first, so each subset's arrays are allocated once.
+  std::vector<std::size_t> corners(slots, 0);
+  auto count = [&](std::int32_t surface, std::size_t n) {
+    if (valid_surface(surface, num_surfaces)) corners[static_cast<std::size_t>(surface)] += n;
+  };
+  for (const Polygon& p : polygons) {
+    if (p.vertex_ids.size() < 3) continue;
+    const std::size_t n = 3 * (p.vertex_ids.size() - 2);
+    count(p.pos_surface, p.sides_type == kSidesSame ? 2 * n : n);
+    if (p.sides_type == kSidesBoth) count(p.neg_surface, n);
+  }
+  for (std::size_t s = 0; s < slots; ++s) {
+    by_surface[s].positions.reserve(corners[s]);
+    by_surface[s].normals.reserve(corners[s]);
+    by_surface[s].uvs.reserve(corners[s]);
+  }
   for (const Polygon& p : polygons) {
     bool vertices_ok = true;
     for (std::uint16_t id : p.vertex_ids) vertices_ok = vertices_ok && id < vertices.size();
