@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -137,6 +138,21 @@ ACLIGHT_API std::vector<std::uint8_t> encode_setup(const Setup& setup,
 // bytes are too short to tell.
 ACLIGHT_API int anim_hook_payload_size(std::uint32_t type, std::span<const std::uint8_t> payload,
                                        AnimHookRule rule);
+
+// A ReplaceObject hook's meaning: swap part `part_index`'s GfxObj for `gfxobj_id`. The id is a
+// packed DID of known type (Pack_AsDataIDOfKnownType, base 0x01000000): a u16 offset up to
+// 0x3FFF, else u16 (offset >> 16) | 0x8000 and u16 offset & 0xFFFF.
+struct ReplaceObject {
+  std::uint32_t part_index = 0;
+  std::uint32_t gfxobj_id = 0;
+  friend bool operator==(const ReplaceObject&, const ReplaceObject&) = default;
+};
+// std::nullopt unless the hook is a ReplaceObject whose payload has the size `rule` gives it.
+ACLIGHT_API std::optional<ReplaceObject> replace_object_of(const AnimHook& hook, AnimHookRule rule);
+// The hook for `change` under `rule` (a part index above the rule's u8/u16 is a programmer
+// error; an id of 0 is written as the base, as retail does).
+ACLIGHT_API AnimHook make_replace_object_hook(const ReplaceObject& change, std::uint32_t direction,
+                                              AnimHookRule rule);
 
 // The placement a newly made static object uses: key 0x65 (Resting), else key 0 (Default), else
 // none (nullptr).

@@ -4,10 +4,13 @@
 #include <array>
 
 #include "aclight/setup.hpp"
+#include "assets/asset_bytes.hpp"
 
 namespace aclight {
 
 namespace {
+
+constexpr std::uint32_t kGfxObjDidBase = 0x01000000;
 
 // Payload bytes by hook type, in DatReaderWriter's layout; ReplaceObject (5) depends on its bytes.
 // CreateBlockingParticle (26) is CreateParticle-shaped in retail and ACE: 40 bytes.
@@ -53,6 +56,31 @@ int anim_hook_payload_size(std::uint32_t type, std::span<const std::uint8_t> pay
   if (payload.size() < part + 2) return -1;
   const bool long_form = (payload[part + 1] & 0x80) != 0;
   return static_cast<int>(part + (long_form ? 4 : 2));
+}
+
+std::optional<ReplaceObject> replace_object_of(const AnimHook& hook, AnimHookRule rule) {
+  if (hook.type != kHookReplaceObject) return std::nullopt;
+  const int size = anim_hook_payload_size(hook.type, hook.payload, rule);
+  if (size < 0 || static_cast<std::size_t>(size) != hook.payload.size()) return std::nullopt;
+  detail::ByteReader r(hook.payload, "replace_object");
+  ReplaceObject change;
+  change.part_index = rule == AnimHookRule::kRetail ? r.u8("part") : r.u16("part");
+  change.gfxobj_id = detail::read_packed_did(r, kGfxObjDidBase, "gfxobj");
+  return change;
+}
+
+AnimHook make_replace_object_hook(const ReplaceObject& change, std::uint32_t direction,
+                                  AnimHookRule rule) {
+  detail::ByteWriter w;
+  if (rule == AnimHookRule::kRetail) {
+    ACLIGHT_CHECK(change.part_index <= 0xFF, "the retail rule stores the part index in a u8");
+    w.u8(static_cast<std::uint8_t>(change.part_index));
+  } else {
+    ACLIGHT_CHECK(change.part_index <= 0xFFFF, "the part index is a u16");
+    w.u16(static_cast<std::uint16_t>(change.part_index));
+  }
+  detail::write_packed_did(w, change.gfxobj_id, kGfxObjDidBase);
+  return AnimHook{kHookReplaceObject, direction, std::move(w.bytes())};
 }
 
 }  // namespace aclight

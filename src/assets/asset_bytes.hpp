@@ -62,6 +62,28 @@ inline void write_compressed_u32(ByteWriter& w, std::uint32_t v) {
   }
 }
 
+// A DID of known type stored as an offset from its type's base (Unpack_AsDataIDOfKnownType):
+// u16 v; when bit 15 is set a second u16 lo follows and the offset is ((v & 0x3FFF) << 16) | lo.
+inline std::uint32_t read_packed_did(ByteReader& r, std::uint32_t base, const char* field) {
+  const std::uint16_t v = r.u16(field);
+  if ((v & 0x8000u) == 0) return base + v;
+  const std::uint16_t lo = r.u16(field);
+  return base + ((std::uint32_t{v & 0x3FFFu} << 16) | lo);
+}
+
+// Pack_AsDataIDOfKnownType: an id of 0 is written as the base (offset 0); offsets up to 0x3FFF
+// take one u16, larger ones two.
+inline void write_packed_did(ByteWriter& w, std::uint32_t id, std::uint32_t base) {
+  const std::uint32_t off = (id == 0 ? base : id) - base;
+  ACLIGHT_CHECK(off <= 0x3FFFFFFFu, "a packed DID holds an offset of at most 0x3FFFFFFF");
+  if (off <= 0x3FFFu) {
+    w.u16(static_cast<std::uint16_t>(off));
+  } else {
+    w.u16(static_cast<std::uint16_t>((off >> 16) | 0x8000u));
+    w.u16(static_cast<std::uint16_t>(off));
+  }
+}
+
 // Rejects a count (read at byte offset `at`) whose elements, each at least min_element bytes,
 // cannot fit in what remains. Returns the count, or 0 after failing.
 inline std::uint32_t bounded_count(ByteReader& r, std::uint64_t n, std::size_t min_element,

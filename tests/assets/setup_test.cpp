@@ -166,6 +166,41 @@ TEST(Setup, HooksRetailRule) {
   EXPECT_NE(drw.error().message.find("byte offset 100"), std::string::npos);
 }
 
+// Packed DIDs of known type, base 0x01000000: 0x01000123 -> u16 0x0123; 0x01004000 (offset
+// 0x4000) -> u16 0x8000 then u16 0x4000; 0x013FFFFF (offset 0x3FFFFF) -> u16 0x803F, u16 0xFFFF;
+// id 0 is written as the base, offset 0, and reads back as 0x01000000.
+TEST(Setup, ReplaceObjectHooks) {
+  const struct {
+    ReplaceObject change;
+    AnimHookRule rule;
+    const char* payload;
+  } cases[] = {
+      {{1, 0x01000123}, AnimHookRule::kDatReaderWriter, "01 00 23 01"},
+      {{2, 0x01004000}, AnimHookRule::kDatReaderWriter, "02 00 00 80 00 40"},
+      {{1, 0x01000123}, AnimHookRule::kRetail, "01 23 01"},
+      {{2, 0x01004000}, AnimHookRule::kRetail, "02 00 80 00 40"},
+      {{3, 0x013FFFFF}, AnimHookRule::kRetail, "03 3F 80 FF FF"},
+  };
+  for (const auto& c : cases) {
+    const AnimHook hook = make_replace_object_hook(c.change, 1, c.rule);
+    EXPECT_EQ(hook.type, kHookReplaceObject);
+    EXPECT_EQ(hook.payload, hex(c.payload)) << c.payload;
+    EXPECT_EQ(replace_object_of(hook, c.rule), c.change) << c.payload;
+  }
+  const AnimHook zero = make_replace_object_hook({0, 0}, 0, AnimHookRule::kDatReaderWriter);
+  EXPECT_EQ(zero.payload, hex("00 00 00 00"));
+  EXPECT_EQ(replace_object_of(zero, AnimHookRule::kDatReaderWriter)->gfxobj_id, 0x01000000u);
+  // Not a ReplaceObject, or a payload of the other rule's size.
+  EXPECT_FALSE(replace_object_of(AnimHook{1, 0, hex("01 00 23 01")}, AnimHookRule::kRetail));
+  EXPECT_FALSE(replace_object_of(AnimHook{5, 0, hex("01 00 23 01")}, AnimHookRule::kRetail));
+  // The hooks of the hand-typed records above.
+  auto s = decode_setup(hex(std::string(kHead) + kDrwReplace + kTail));
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(
+      replace_object_of(s->placement_frames[0].frame.hooks[2], AnimHookRule::kDatReaderWriter),
+      (ReplaceObject{2, 0x01004000}));
+}
+
 TEST(Setup, HookPayloadSizes) {
   EXPECT_EQ(anim_hook_payload_size(3, {}, AnimHookRule::kDatReaderWriter), 28);
   EXPECT_EQ(anim_hook_payload_size(13, {}, AnimHookRule::kRetail), 40);
