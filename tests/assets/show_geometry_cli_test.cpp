@@ -10,9 +10,10 @@
 
 #include "aclight/dat.hpp"
 #include "aclight/landblock.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/region.hpp"
 #include "assets/worked_examples.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {

@@ -1,10 +1,12 @@
+#include "aclight/load_region.hpp"
+
 #include <gtest/gtest.h>
 
 #include "aclight/dat.hpp"
 #include "aclight/json.hpp"
 #include "aclight/region.hpp"
 #include "aclight/synthetic.hpp"
-#include "dat/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
