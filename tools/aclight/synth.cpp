@@ -2,13 +2,18 @@
 // cell dat (N x N landblocks, default 255 = 65,025).
 // `aclight synth region -o FILE [--groups N] [--seed S] [--encode]`: a synthetic region as JSON
 // (or, with --encode, as the binary Region record). Nothing here is retail data (docs/dat.md).
+// `aclight synth assets -o DIR [--compress]`: DIR/client_portal.dat and DIR/client_cell_1.dat
+// with at least one record of every asset type; the sky objects are those of the builtin region
+// (docs/assets.md "Synthetic assets").
 #include <iostream>
 #include <memory>
 
 #include "aclight/dat.hpp"
 #include "aclight/file_io.hpp"
 #include "aclight/json.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
+#include "aclight/synthetic_assets.hpp"
 #include "command.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
@@ -54,19 +59,30 @@ int run(const Args& a) {
     if (!s) return aclight::cli::fail(s.error());
     return 0;
   }
-  std::cerr << "aclight: synth: KIND must be world or region\n";
+  if (a.kind == "assets") {
+    aclight::SyntheticAssetsOptions o;
+    o.compress = a.compress;
+    aclight::Status s = aclight::write_synthetic_assets(a.out, aclight::builtin_region(), o);
+    if (!s) return aclight::cli::fail(s.error());
+    std::cerr << "aclight: wrote " << a.out << "/client_portal.dat and " << a.out
+              << "/client_cell_1.dat\n";
+    return 0;
+  }
+  std::cerr << "aclight: synth: KIND must be world, region or assets\n";
   return 2;
 }
 
 aclight::cli::CommandRegistrar reg{
-    "synth", "write synthetic test data: a whole-world cell dat or a region", [](CLI::App& app) {
+    "synth",
+    "write synthetic test data: a whole-world cell dat, a region, or portal and cell assets",
+    [](CLI::App& app) {
       auto a = std::make_shared<Args>();
-      app.add_option("KIND", a->kind, "world or region")->required();
-      app.add_option("-o,--output", a->out, "output file")->required();
+      app.add_option("KIND", a->kind, "world, region or assets")->required();
+      app.add_option("-o,--output", a->out, "output file (assets: a directory)")->required();
       app.add_option("--blocks", a->blocks, "world: blocks per side (default 255)");
       app.add_option("--groups", a->groups, "region: day groups (default 20)");
       app.add_option("--seed", a->seed, "generator seed (default 1)");
-      app.add_flag("--compress", a->compress, "world: zlib-compress the records");
+      app.add_flag("--compress", a->compress, "world, assets: zlib-compress the records");
       app.add_flag("--encode", a->encode, "region: write the binary record, not JSON");
       return aclight::cli::Runner{[a] { return run(*a); }};
     }};
