@@ -1,0 +1,251 @@
+// `aclight synth assets -o DIR` run as a user would, then `aclight ls` walked over both dats:
+// `show --json` on every record (the DESIGN.md show contract: "type", "id" and the keys of the
+// type), `extract --png` on every texture record and `extract -o` on every record, checked
+// against what the generator wrote (docs/assets.md "Synthetic assets").
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "aclight/asset_type.hpp"
+#include "aclight/dat.hpp"
+#include "aclight/env_cell.hpp"
+#include "aclight/gfxobj.hpp"
+#include "aclight/image.hpp"
+#include "aclight/landblock_info.hpp"
+#include "aclight/record_id.hpp"
+#include "aclight/setup.hpp"
+#include "aclight/surface.hpp"
+#include "aclight/synthetic_assets.hpp"
+#include "aclight/texture.hpp"
+#include "support/temp_dir.hpp"
+
+namespace aclight {
+namespace {
+
+#ifdef ACLIGHT_CLI
+const std::string kCli = ACLIGHT_CLI;
+#else
+const std::string kCli;
+#endif
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CliRun run(const test::TempDir& dir, const std::string& args) {
+  const std::string out = dir.file("stdout"), err = dir.file("stderr");
+  const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
+  CliRun r;
+  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
+  auto o = test::read_bytes(out), e = test::read_bytes(err);
+  r.out.assign(o.begin(), o.end());
+  r.err.assign(e.begin(), e.end());
+  return r;
+}
+
+using Json = nlohmann::ordered_json;
+
+class SynthAssetsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    const CliRun r = run(dir_, "synth assets -o " + dir_.file("out"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    portal_ = dir_.file("out/client_portal.dat");
+    cell_ = dir_.file("out/client_cell_1.dat");
+  }
+
+  std::vector<std::uint32_t> ls(const std::string& dat, const std::string& type = "") {
+    const CliRun r = run(dir_, "ls " + dat + " --json" + (type.empty() ? "" : " --type " + type));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::uint32_t> ids;
+    const Json j = Json::parse(r.out);
+    for (const auto& rec : j["records"]) ids.push_back(rec["id"].get<std::uint32_t>());
+    return ids;
+  }
+  Json show(const std::string& dat, std::uint32_t id) {
+    const CliRun r = run(dir_, "show " + dat + " " + format_record_id(id) + " --json");
+    EXPECT_EQ(r.exit_code, 0) << format_record_id(id) << ": " << r.err;
+    return r.exit_code == 0 ? Json::parse(r.out) : Json{};
+  }
+
+  test::TempDir dir_;
+  std::string portal_, cell_;
+};
+
+TEST_F(SynthAssetsCli, ShowPrintsEveryRecordWithTheContractKeys) {
+  for (const std::string& dat : {portal_, cell_}) {
+    auto file = DatFile::open(dat);
+    ASSERT_TRUE(file.ok());
+    const DatKind kind = dat_kind_of_data_set(file->header().data_set);
+    const auto ids = ls(dat);
+    ASSERT_EQ(ids.size(), file->entries()->size());
+    for (std::uint32_t id : ids) {
+      const Json j = show(dat, id);
+      const auto bytes = *file->read(id);
+      const AssetType type = asset_type_of(id, kind);
+      ASSERT_EQ(j["type"], asset_type_name(type)) << format_record_id(id);
+      EXPECT_EQ(j.begin().key(), "type");
+      EXPECT_EQ(j["id"], format_record_id(id));
+      // The keys DESIGN.md's table names, and their values against the decoded record.
+      switch (type) {
+        case AssetType::kGfxObj: {
+          const GfxObj g = *decode_gfxobj(bytes);
+          EXPECT_EQ(j["vertices"].size(), g.vertices.size());
+          EXPECT_EQ(j["polygons"].size(), g.polygons.size());
+          EXPECT_EQ(j["surfaces"].size(), g.surfaces.size());
+          EXPECT_EQ(j["physics_polygons"].size(), 0u);
+          EXPECT_TRUE(j.contains("sort_center"));
+          EXPECT_EQ(j["degrade"].is_null(), !g.degrade_id.has_value());
+          break;
+        }
+        case AssetType::kSetup: {
+          const aclight::Setup s = *decode_setup(bytes);
+          EXPECT_EQ(j["parts"].size(), s.parts.size());
+          EXPECT_EQ(j["placement_frames"], s.placement_frames.size());
+          EXPECT_EQ(j["lights"].size(), s.lights.size());
+          break;
+        }
+        case AssetType::kPalette:
+          EXPECT_EQ(j["colors"].size(), 256u);
+          break;
+        case AssetType::kSurfaceTexture:
+          EXPECT_EQ(j["levels"], Json::array({format_record_id(0x06000000u | (id & 0xFFFF))}));
+          break;
+        case AssetType::kRenderSurface: {
+          const RenderSurface rs = *decode_render_surface(bytes);
+          EXPECT_EQ(j["width"], rs.width);
+          EXPECT_EQ(j["height"], rs.height);
+          EXPECT_EQ(j["format"], pixel_format_name(rs.format));
+          EXPECT_EQ(j["data_length"], rs.data.size());
+          EXPECT_EQ(j["default_palette"].is_null(), !pixel_format_is_indexed(rs.format));
+          break;
+        }
+        case AssetType::kSurface:
+          for (const char* k :
+               {"flags", "texture", "palette", "color", "translucency", "luminosity", "diffuse"}) {
+            EXPECT_TRUE(j.contains(k)) << k;
+          }
+          break;
+        case AssetType::kEnvironment:
+          EXPECT_EQ(j["cell_structs"].size(), 2u);
+          break;
+        case AssetType::kEnvCell: {
+          const EnvCell c = *decode_env_cell(bytes);
+          EXPECT_EQ(j["portals"], c.portals.size());
+          EXPECT_EQ(j["surfaces"].size(), 4u);
+          EXPECT_EQ(j["environment"], format_record_id(kSynthDungeonEnvironment));
+          EXPECT_EQ(j["objects"].size(), 1u);
+          EXPECT_EQ(j["visible_cells"].size(), 2u);
+          break;
+        }
+        case AssetType::kLandblockInfo: {
+          const LandBlockInfo info = *decode_landblock_info(bytes);
+          EXPECT_EQ(j["num_cells"], info.num_cells);
+          EXPECT_EQ(j["objects"].size(), info.objects.size());
+          EXPECT_EQ(j["buildings"].size(), info.buildings.size());
+          break;
+        }
+        case AssetType::kRegion:
+        case AssetType::kLandblock:
+        case AssetType::kGfxObjDegrade:
+          break;
+        default:
+          ADD_FAILURE() << format_record_id(id) << " has no type";
+      }
+    }
+  }
+}
+
+TEST_F(SynthAssetsCli, ShowValuesWorkedOutByHand) {
+  // The torch: one point light 1.05 up, colour 0xFFFFB050, falloff 6.
+  const Json torch = show(portal_, kSynthTorchSetup);
+  ASSERT_EQ(torch["lights"].size(), 1u);
+  EXPECT_EQ(torch["lights"][0]["key"], 0);
+  EXPECT_EQ(torch["lights"][0]["color"], "0xFFFFB050");
+  EXPECT_EQ(torch["lights"][0]["origin"], Json::parse("[0, 0, 1.05]"));
+  EXPECT_EQ(torch["lights"][0]["falloff"], 6.0);
+  EXPECT_EQ(torch["parts"], Json::array({"0x0100A030"}));
+  // The middle cell: corridor (cell struct 1) with two portals.
+  const Json corridor = show(cell_, kSynthDungeonCells[1]);
+  EXPECT_EQ(corridor["cell_struct"], 1);
+  EXPECT_EQ(corridor["portals"], 2);
+  EXPECT_EQ(corridor["origin"], Json::parse("[70, 80, 0]"));
+  EXPECT_EQ(corridor["objects"][0]["id"], "0x0200A030");
+  // Formats by name.
+  EXPECT_EQ(show(portal_, synth_render_surface(kSynthTexLeaves))["format"], "DXT1");
+  EXPECT_EQ(show(portal_, synth_render_surface(kSynthTexWall))["format"], "CUSTOM_RAW_JPEG");
+  const Json roof = show(portal_, synth_render_surface(kSynthTexRoof));
+  EXPECT_EQ(roof["format"], "INDEX16");
+  EXPECT_EQ(roof["data_length"], 32 * 32 * 2);
+  EXPECT_EQ(roof["default_palette"], "0x0400A000");
+  const Json solid = show(portal_, kSynthSurfacePortal);
+  EXPECT_EQ(solid["color"], "0xFF000000");
+  EXPECT_TRUE(solid["texture"].is_null());
+  const Json house = show(cell_, kSynthOutdoorLandBlockInfo);
+  EXPECT_EQ(house["buildings"][0]["id"], "0x0200A020");
+  EXPECT_EQ(house["objects"].size(), 3u);
+  EXPECT_EQ(show(portal_, 0x13000000u)["type"], "region");
+}
+
+TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
+  auto file = DatFile::open(portal_);
+  ASSERT_TRUE(file.ok());
+  std::size_t count = 0;
+  for (const char* type : {"render_surface", "surface_texture", "surface"}) {
+    for (std::uint32_t id : ls(portal_, type)) {
+      const std::string png = dir_.file("t.png");
+      const CliRun r =
+          run(dir_, "extract " + portal_ + " " + format_record_id(id) + " --png " + png);
+      ASSERT_EQ(r.exit_code, 0) << format_record_id(id) << ": " << r.err;
+      auto img = read_png_rgba(png);
+      ASSERT_TRUE(img.ok()) << format_record_id(id);
+      const std::uint32_t tex = id & 0xFFFF;
+      if (id == kSynthSurfaceTorchHandle || id == kSynthSurfacePortal) {
+        EXPECT_EQ(img->width, 16);  // a solid colour's swatch, filled to 16 × 16 by extract
+        EXPECT_EQ(img->rgba[3], 255);
+      } else {
+        auto rs = decode_render_surface(*file->read(synth_render_surface(tex)));
+        ASSERT_TRUE(rs.ok());
+        EXPECT_EQ(img->width, static_cast<int>(rs->width)) << format_record_id(id);
+        EXPECT_EQ(img->height, static_cast<int>(rs->height)) << format_record_id(id);
+      }
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 17u + 17u + 19u);
+  // The green moon's P8 texel (0, 0) is index 0: transparent through its clipmap Surface, palette
+  // entry 0 with the alpha forced to 255 as a bare RenderSurface.
+  const std::string png = dir_.file("moon.png");
+  ASSERT_EQ(run(dir_, "extract " + portal_ + " 0x0800A002 --png " + png).exit_code, 0);
+  EXPECT_EQ(read_png_rgba(png)->rgba[3], 0);
+  ASSERT_EQ(run(dir_, "extract " + portal_ + " 0x0600A002 --png " + png).exit_code, 0);
+  EXPECT_EQ(read_png_rgba(png)->rgba[3], 255);
+}
+
+TEST_F(SynthAssetsCli, EveryRecordExtractsItsBytes) {
+  for (const std::string& dat : {portal_, cell_}) {
+    auto file = DatFile::open(dat);
+    ASSERT_TRUE(file.ok());
+    for (std::uint32_t id : ls(dat)) {
+      const std::string out = dir_.file("rec.bin");
+      const CliRun r = run(dir_, "extract " + dat + " " + format_record_id(id) + " -o " + out);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(test::read_bytes(out), *file->read(id)) << format_record_id(id);
+    }
+  }
+}
+
+TEST_F(SynthAssetsCli, ContactSheetHoldsEveryTexture) {
+  const CliRun r = run(dir_, "extract " + portal_ + " --contact-sheet " + dir_.file("sheet.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("17 textures"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace aclight
