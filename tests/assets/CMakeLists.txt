@@ -13,3 +13,5 @@ if(TARGET aclight_cli)
   target_compile_definitions(test_assets_textures PRIVATE ACLIGHT_CLI="$<TARGET_FILE:aclight_cli>")
 endif()
 aclight_add_test(test_assets_geometry gfxobj_test.cpp bsp_test.cpp setup_test.cpp environment_test.cpp env_cell_test.cpp landblock_info_test.cpp triangulate_test.cpp show_geometry_cli_test.cpp)
+# AssetCache (docs/assets.md "AssetCache"), over the `synth assets` dats.
+aclight_add_test(test_asset_cache asset_cache_test.cpp)
