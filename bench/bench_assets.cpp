@@ -1,18 +1,32 @@
 // Decoding speed of the geometry asset records (docs/assets.md "Benchmarks"), on synthetic
 // records shaped like typical end-of-retail data: records/s (items_per_second) and MB/s
-// (bytes_per_second) per record type, plus triangulating the GfxObj.
+// (bytes_per_second) per record type, plus triangulating the GfxObj; and every record of the
+// `synth assets` portal dat decoded, per record type, against a memcpy of the same bytes timed
+// in the same iteration (BM_DecodePortalDat/<type>; `ratio_memcpy` = decode time / copy time).
 //
 //   build/release/bench/bench_assets --benchmark_filter=Decode
 #include <benchmark/benchmark.h>
+#include <time.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <map>
 #include <vector>
 
+#include "aclight/asset_type.hpp"
+#include "aclight/dat.hpp"
 #include "aclight/env_cell.hpp"
 #include "aclight/environment.hpp"
 #include "aclight/gfxobj.hpp"
 #include "aclight/landblock_info.hpp"
+#include "aclight/load_region.hpp"
+#include "aclight/palette.hpp"
 #include "aclight/setup.hpp"
+#include "aclight/surface.hpp"
+#include "aclight/synthetic_assets.hpp"
+#include "aclight/texture.hpp"
 
 namespace {
 
@@ -230,6 +244,125 @@ void BM_TriangulateGfxObj(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   state.counters["triangles"] = static_cast<double>(triangles);
 }
+
+// --- every record of the synthetic portal dat ----------------------------------------------
+
+struct TypeRecords {
+  std::vector<std::uint32_t> ids;
+  std::vector<std::vector<std::uint8_t>> bytes;
+  std::size_t total = 0;
+};
+
+// The `synth assets` portal dat, built in memory and read back through DatFile, by type.
+const std::map<AssetType, TypeRecords>& portal_records() {
+  static const std::map<AssetType, TypeRecords> records = [] {
+    auto dats = build_synthetic_assets(builtin_region());
+    if (!dats) std::abort();
+    auto dat = DatFile::open_memory(std::move(dats->portal), "synthetic portal");
+    if (!dat) std::abort();
+    std::map<AssetType, TypeRecords> out;
+    const auto entries = *dat->entries();
+    for (const DatEntry& e : entries) {
+      TypeRecords& t = out[asset_type_of(e.id, DatKind::kPortal)];
+      t.ids.push_back(e.id);
+      t.bytes.push_back(*dat->read(e));
+      t.total += t.bytes.back().size();
+    }
+    return out;
+  }();
+  return records;
+}
+
+const Palette& synthetic_palette() {
+  static const Palette p = *decode_palette(portal_records().at(AssetType::kPalette).bytes.at(0));
+  return p;
+}
+
+bool decode_one(AssetType type, std::uint32_t id, const std::vector<std::uint8_t>& b) {
+  switch (type) {
+    case AssetType::kGfxObj:
+      return decode_gfxobj(b).ok();
+    case AssetType::kGfxObjDegrade:
+      return decode_gfxobj_degrade(b).ok();
+    case AssetType::kSetup:
+      return decode_setup(b).ok();
+    case AssetType::kPalette:
+      return decode_palette(b).ok();
+    case AssetType::kSurfaceTexture:
+      return decode_surface_texture(b).ok();
+    case AssetType::kRenderSurface:
+      return decode_render_surface(b).ok();
+    case AssetType::kSurface:
+      return decode_surface(b, id).ok();
+    case AssetType::kEnvironment:
+      return decode_environment(b).ok();
+    case AssetType::kRegion:
+      return decode_region(b).ok();
+    default:
+      return false;
+  }
+}
+
+double thread_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Each iteration decodes every record of `type` `reps` times (with `pixels`, RenderSurfaces are
+// also decoded to RGBA through the synthetic palette) and then copies the same bytes as many
+// times; the phases are timed with the thread's CPU clock as in bench_textures. `reps` makes
+// each phase at least 256 KiB of records, so the clock reads (about a microsecond) do not count.
+void BM_DecodePortalDat(benchmark::State& state, AssetType type, bool pixels) {
+  const TypeRecords& t = portal_records().at(type);
+  std::vector<std::uint8_t> src, dst(t.total);
+  for (const auto& b : t.bytes) src.insert(src.end(), b.begin(), b.end());
+  RgbaImage image;
+  const std::size_t reps = std::max<std::size_t>(1, (std::size_t{256} << 10) / t.total);
+  double decode_s = 0, copy_s = 0;
+  for (auto _ : state) {
+    const double t0 = thread_seconds();
+    for (std::size_t k = 0; k < reps * t.ids.size(); ++k) {
+      const std::size_t i = k % t.ids.size();
+      if (pixels) {
+        auto rs = decode_render_surface(t.bytes[i]);
+        if (!rs || !decode_texture_into(*rs, &synthetic_palette(), {}, image).ok()) {
+          state.SkipWithError("decode failed");
+          return;
+        }
+      } else if (!decode_one(type, t.ids[i], t.bytes[i])) {
+        state.SkipWithError("decode failed");
+        return;
+      }
+    }
+    const double t1 = thread_seconds();
+    for (std::size_t k = 0; k < reps; ++k) {
+      std::memcpy(dst.data(), src.data(), src.size());
+      benchmark::ClobberMemory();
+    }
+    const double t2 = thread_seconds();
+    decode_s += t1 - t0;
+    copy_s += t2 - t1;
+  }
+  const double n = static_cast<double>(state.iterations() * reps);
+  state.counters["records"] = static_cast<double>(t.ids.size());
+  state.counters["bytes"] = static_cast<double>(t.total);
+  state.counters["records_per_s"] = n * static_cast<double>(t.ids.size()) / decode_s;
+  state.counters["MiB_per_s"] = n * static_cast<double>(t.total) / decode_s / (1 << 20);
+  state.counters["memcpy_MiB_per_s"] = n * static_cast<double>(t.total) / copy_s / (1 << 20);
+  state.counters["ratio_memcpy"] = decode_s / copy_s;
+}
+
+BENCHMARK_CAPTURE(BM_DecodePortalDat, gfxobj, AssetType::kGfxObj, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, gfxobj_degrade, AssetType::kGfxObjDegrade, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, setup, AssetType::kSetup, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, palette, AssetType::kPalette, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, surface_texture, AssetType::kSurfaceTexture, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, render_surface, AssetType::kRenderSurface, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, render_surface_pixels, AssetType::kRenderSurface, true);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, surface, AssetType::kSurface, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, environment, AssetType::kEnvironment, false);
+BENCHMARK_CAPTURE(BM_DecodePortalDat, region, AssetType::kRegion, false);
 
 BENCHMARK(BM_DecodeGfxObj);
 BENCHMARK(BM_DecodeGfxObjDegrade);

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "aclight/dat.hpp"
 #include "aclight/region.hpp"
@@ -120,6 +121,14 @@ Status add_synthetic_landscape(DatWriter& cell, const Region& region,
 // DatWriterOptions of an end-of-retail portal (block size 1024, data set 1) and cell (256, 2) dat.
 DatWriterOptions synthetic_portal_dat_options();
 DatWriterOptions synthetic_cell_dat_options();
+
+// The two dats in memory: the portal dat (textures, sky, objects, the dungeon's Environment and
+// synthetic_sky_region(region)) and the cell dat (landscape, LandBlockInfos, EnvCells).
+struct SyntheticAssetDats {
+  std::vector<std::uint8_t> portal, cell;
+};
+Result<SyntheticAssetDats> build_synthetic_assets(const Region& region,
+                                                  const SyntheticAssetsOptions& options = {});
 
 // Writes DIR/client_portal.dat (textures, sky, objects, the dungeon's Environment and
 // synthetic_sky_region(region)) and DIR/client_cell_1.dat, creating DIR if needed.

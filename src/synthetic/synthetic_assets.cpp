@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "aclight/builtin_terrain.hpp"
+#include "aclight/file_io.hpp"
 #include "aclight/landblock_info.hpp"
 #include "aclight/record_id.hpp"
 #include "synthetic/asset_builder.hpp"
@@ -92,11 +93,8 @@ Status add_synthetic_landscape(DatWriter& cell, const Region& region,
   return {};
 }
 
-Status write_synthetic_assets(const std::string& dir, const Region& region,
-                              const SyntheticAssetsOptions& options) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return Error{ErrorCode::kIo, dir + ": cannot create the directory: " + ec.message()};
+Result<SyntheticAssetDats> build_synthetic_assets(const Region& region,
+                                                  const SyntheticAssetsOptions& options) {
   DatWriter portal(synthetic_portal_dat_options());
   DatWriter cell(synthetic_cell_dat_options());
   add_synthetic_textures(portal, options);
@@ -106,9 +104,21 @@ Status write_synthetic_assets(const std::string& dir, const Region& region,
   const Region sky_region = synthetic_sky_region(region);
   synthetic::add_record(portal, sky_region.id, encode_region(sky_region), options);
   ACLIGHT_TRY(add_synthetic_landscape(cell, region, options));
+  SyntheticAssetDats dats;
+  ACLIGHT_TRY_ASSIGN(dats.portal, portal.build());
+  ACLIGHT_TRY_ASSIGN(dats.cell, cell.build());
+  return dats;
+}
+
+Status write_synthetic_assets(const std::string& dir, const Region& region,
+                              const SyntheticAssetsOptions& options) {
+  ACLIGHT_TRY_ASSIGN(SyntheticAssetDats dats, build_synthetic_assets(region, options));
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{ErrorCode::kIo, dir + ": cannot create the directory: " + ec.message()};
   const std::filesystem::path base(dir);
-  ACLIGHT_TRY(portal.write((base / "client_portal.dat").string()));
-  ACLIGHT_TRY(cell.write((base / "client_cell_1.dat").string()));
+  ACLIGHT_TRY(write_file_atomic((base / "client_portal.dat").string(), dats.portal));
+  ACLIGHT_TRY(write_file_atomic((base / "client_cell_1.dat").string(), dats.cell));
   return {};
 }
 
