@@ -23,8 +23,8 @@ using synthetic::v3;
 // EnvCell surface list slots (the same list for every cell).
 constexpr std::int16_t kStone = 0, kFloor = 1, kCeiling = 2, kPortal = 3;
 
-// A wall rectangle in the plane x = x0 (y from y0 to y1, z from z0 to z1) or, with `along_y`
-// false, in the plane y = y0 (x from x0 to x1). UVs in metres / 4, wrapped.
+// Rectangles facing `inside`: wall_x in the plane x (y0 … y1, z0 … z1), wall_y in the plane y
+// (x0 … x1, z0 … z1), flat in the plane z (x0 … x1, y0 … y1). UVs in metres / 4, wrapped.
 void wall_x(MeshBuilder& m, float x, float y0, float y1, float z0, float z1, std::int16_t surface,
             Vec3 inside, std::uint8_t stippling = kStipplingPositive) {
   const float sign = inside.x > x ? 1.0f : -1.0f;

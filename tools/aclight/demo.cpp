@@ -1,6 +1,7 @@
 // aclight demo, the main job of `make demo` (issue 5): renders the builtin region's Sunny day
 // into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day, a
-// perspective view at noon, retail beside legacy at dusk, and the `curves` plot) and prints
+// perspective view at noon, retail beside legacy at dusk, the `curves` plot, and the synthetic
+// assets of `synth assets` with a contact sheet of their textures) and prints
 // what it wrote with a short table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
@@ -141,6 +142,20 @@ int run_demo(const std::string& out_dir) {
   } else {
     std::fprintf(stderr, "aclight demo: curves %s\n",
                  rc < 0 ? "is not built in; skipped" : "failed; skipped");
+  }
+
+  // 4. The synthetic assets (docs/assets.md "Synthetic assets") and a contact sheet of their
+  // textures, by the `synth` and `extract` subcommands.
+  const std::string assets_dir = out_dir + "/assets";
+  const std::string textures_path = out_dir + "/asset_textures.png";
+  if (run_subcommand("synth", {"assets", "-o", assets_dir}) == 0 &&
+      run_subcommand("extract",
+                     {assets_dir + "/client_portal.dat", "--contact-sheet", textures_path}) == 0) {
+    wrote.push_back(assets_dir + "/client_portal.dat");
+    wrote.push_back(assets_dir + "/client_cell_1.dat");
+    wrote.push_back(textures_path);
+  } else {
+    std::fprintf(stderr, "aclight demo: synth assets failed; skipped\n");
   }
 
   std::printf("aclight demo: wrote\n");
