@@ -11,11 +11,14 @@ set(CMAKE_C_STANDARD 11)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Tests, benchmarks and the CLI build by default only when aclight is the top-level project, so a
+# client that adds it with add_subdirectory/FetchContent gets the libraries alone.
 option(ACLIGHT_BUILD_GL "Build the EGL/OpenGL renderer (aclight_gl)" ON)
-option(ACLIGHT_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(ACLIGHT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ACLIGHT_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(ACLIGHT_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(ACLIGHT_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
-option(ACLIGHT_BUILD_TOOLS "Build the aclight command-line program" ON)
+option(ACLIGHT_BUILD_TOOLS "Build the aclight command-line program" ${PROJECT_IS_TOP_LEVEL})
+option(ACLIGHT_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(ACLIGHT_CLI_UNITY "Compile the CLI's subcommands in unity batches (faster clean builds)" ON)
 set(ACLIGHT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
@@ -26,10 +29,18 @@ include(cmake/Embed.cmake)
 # the definition, and the GLSL path (llvmpipe does not fuse either) matches it bit for bit.
 add_compile_options(-ffp-contract=off)
 set(ACLIGHT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(ACLIGHT_WERROR)
+  list(APPEND ACLIGHT_WARNINGS -Werror)
+endif()
 
 if(ACLIGHT_SANITIZE)
   add_compile_options(-fsanitize=${ACLIGHT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${ACLIGHT_SANITIZE})
+  # The sanitizer builds compile the Highway kernels for the static (baseline) target only:
+  # clang's UBSan over every per-target copy cost ~100 s of the 2-core CI build. The kernels keep
+  # ASan and UBSan there; the release build's tests compare every target against the scalar
+  # reference (docs/building.md "Build time").
+  add_compile_definitions(HWY_COMPILE_ONLY_STATIC=1)
 endif()
 
 # In the sanitizer build, code that only drives the library (the CLI's argument handling and
@@ -57,7 +68,14 @@ target_include_directories(aclight PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(aclight PRIVATE ${ACLIGHT_WARNINGS})
-target_link_libraries(aclight PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json hwy::hwy PUBLIC Threads::Threads)
+# Hidden by default: libaclight.so (cmake/Package.cmake) exports only what the public headers mark
+# ACLIGHT_API (include/aclight/export.hpp, aclight.h), not internal helpers (docs/install.md).
+set_target_properties(aclight PROPERTIES C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
+                                         VISIBILITY_INLINES_HIDDEN ON)
+# nlohmann_json is header-only and used only inside src/: a build-interface dependency, so the
+# installed package does not ask its consumers to have it.
+target_link_libraries(aclight PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> hwy::hwy
+                              PUBLIC Threads::Threads)
 
 file(GLOB ACLIGHT_AREAS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
 foreach(area IN LISTS ACLIGHT_AREAS)
@@ -101,6 +119,28 @@ endif()
 if(ACLIGHT_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The same warnings for the code that drives the library: every target the test, benchmark and
+# fuzz directories define (the library and CLI set them where they are defined).
+function(aclight_warn_targets_in dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t IN LISTS targets)
+    get_target_property(type ${t} TYPE)
+    if(type MATCHES "EXECUTABLE|LIBRARY" AND NOT type STREQUAL "INTERFACE_LIBRARY")
+      target_compile_options(${t} PRIVATE ${ACLIGHT_WARNINGS})
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    aclight_warn_targets_in(${sub})
+  endforeach()
+endfunction()
+get_property(ACLIGHT_SUBDIRS DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTY SUBDIRECTORIES)
+foreach(dir IN LISTS ACLIGHT_SUBDIRS)
+  if(dir MATCHES "^${PROJECT_SOURCE_DIR}/(tests/|bench$|fuzz$)")
+    aclight_warn_targets_in(${dir})
+  endif()
+endforeach()
 
 # Install rules, the shared library and the CMake/pkg-config package (cmake/Package.cmake); after
 # every area so that all targets and sources exist.

@@ -2,6 +2,8 @@
 # (Debian packages only, scripts/install-deps.sh), configure with CMake presets and build.
 JOBS ?= $(shell nproc)
 FUZZ_RUNS ?= 20000
+# WERROR=ON turns compiler warnings into errors (CI: .ci/run).
+WERROR ?= OFF
 
 .PHONY: demo test deps release asan fuzz fuzz-run bench clean format
 
@@ -9,20 +11,22 @@ deps:
 	@bash scripts/install-deps.sh
 
 release: deps
-	@cmake --preset release >/dev/null
+	@cmake --preset release -DACLIGHT_WERROR=$(WERROR) >/dev/null
 	@cmake --build --preset release -j $(JOBS)
 
 asan: deps
-	@cmake --preset asan >/dev/null
+	@cmake --preset asan -DACLIGHT_WERROR=$(WERROR) >/dev/null
 	@cmake --build --preset asan -j $(JOBS)
 
 fuzz: deps
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz -j $(JOBS)
 
-# Runs every fuzz target for a fixed number of runs over its seed corpus.
-fuzz-run: fuzz
-	@bash scripts/run-fuzzers.sh build/fuzz $(FUZZ_RUNS)
+# Runs every fuzz target for a fixed number of runs over its seed corpus. The targets come from
+# the asan tree (clang, ASan + UBSan, coverage-instrumented), which `make test` builds anyway: one
+# sanitizer build of the library instead of two.
+fuzz-run: asan
+	@bash scripts/run-fuzzers.sh build/asan $(FUZZ_RUNS)
 
 demo: release
 	./build/release/tools/aclight/aclight demo

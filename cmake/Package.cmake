@@ -11,7 +11,8 @@ include(CMakePackageConfigHelpers)
 add_library(aclight_shared SHARED ${PROJECT_SOURCE_DIR}/cmake/shared_library.cpp)
 add_library(aclight::aclight_shared ALIAS aclight_shared)
 set_target_properties(aclight_shared PROPERTIES OUTPUT_NAME aclight VERSION ${PROJECT_VERSION}
-                                                SOVERSION ${PROJECT_VERSION_MAJOR})
+                                                SOVERSION ${PROJECT_VERSION_MAJOR}
+                                                CXX_VISIBILITY_PRESET hidden)
 target_include_directories(aclight_shared PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(aclight_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,aclight>"

@@ -17,6 +17,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#ifndef ACLIGHT_API /* also defined, identically outside Windows, by aclight/export.hpp */
 #if defined(_WIN32)
 #if defined(ACLIGHT_C_API_BUILD)
 #define ACLIGHT_API __declspec(dllexport)
@@ -25,6 +26,7 @@
 #endif
 #else
 #define ACLIGHT_API __attribute__((visibility("default")))
+#endif
 #endif
 
 #ifdef __cplusplus

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string_view>
 
+#include "aclight/export.hpp"
+
 namespace aclight {
 
 enum class AssetType : std::uint8_t {
@@ -31,14 +33,14 @@ enum class DatKind : std::uint8_t { kPortal, kCell };
 
 // The dat kind from a header's data set (1 portal, 2 cell, 3 local; local and unknown read as
 // portal, whose id ranges they share).
-DatKind dat_kind_of_data_set(std::uint32_t data_set);
+ACLIGHT_API DatKind dat_kind_of_data_set(std::uint32_t data_set);
 
 // kUnknown for an id no supported range holds (e.g. 0x03 animations, cell numbers 0x0001-0x00FF).
-AssetType asset_type_of(std::uint32_t id, DatKind dat);
+ACLIGHT_API AssetType asset_type_of(std::uint32_t id, DatKind dat);
 
 // "gfxobj", "setup", "palette", "surface_texture", "render_surface", "surface", "environment",
 // "gfxobj_degrade", "region", "landblock", "landblock_info", "env_cell"; "unknown".
-const char* asset_type_name(AssetType type);
-std::optional<AssetType> asset_type_from_name(std::string_view name);
+ACLIGHT_API const char* asset_type_name(AssetType type);
+ACLIGHT_API std::optional<AssetType> asset_type_from_name(std::string_view name);
 
 }  // namespace aclight

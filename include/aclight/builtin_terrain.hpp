@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
@@ -22,19 +23,19 @@ struct TerrainArea {
 };
 
 // The area the parameters name (first_block, blocks).
-TerrainArea builtin_terrain_area();
+ACLIGHT_API TerrainArea builtin_terrain_area();
 // Checks 1 <= blocks <= 64 and that the area lies inside the 255 × 255 grid.
-Status validate_terrain_area(const TerrainArea& area);
+ACLIGHT_API Status validate_terrain_area(const TerrainArea& area);
 
 // The landscape over `area`, heights as indices into `height_table` (nearest entry; the table
 // must be non-decreasing). Neighbouring blocks agree on their shared edge vertices.
-Result<std::vector<Landblock>> builtin_terrain(const TerrainArea& area,
-                                               std::span<const float, 256> height_table);
+ACLIGHT_API Result<std::vector<Landblock>> builtin_terrain(
+    const TerrainArea& area, std::span<const float, 256> height_table);
 // Level ground: every height index 0, terrain type Grassland (1).
-Result<std::vector<Landblock>> flat_terrain(const TerrainArea& area);
+ACLIGHT_API Result<std::vector<Landblock>> flat_terrain(const TerrainArea& area);
 
 // The region's height table when it is usable (non-decreasing, not all zero), otherwise
 // synthetic_height_table().
-std::array<float, 256> terrain_height_table(const Region& region);
+ACLIGHT_API std::array<float, 256> terrain_height_table(const Region& region);
 
 }  // namespace aclight

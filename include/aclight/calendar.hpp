@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include "aclight/export.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
 
@@ -36,7 +37,7 @@ struct CalendarTime {
   friend bool operator==(const CalendarTime&, const CalendarTime&) = default;
 };
 
-class Calendar {
+class ACLIGHT_API Calendar {
  public:
   // Checks that the calendar can be evaluated: day_length > 0 and finite, days_per_year > 0,
   // zero_time_of_year finite. (Retail divides by zero otherwise.)
@@ -75,12 +76,12 @@ class Calendar {
 
 // The same as Calendar(game_time).at(time) without copying the tables (no allocation).
 // Precondition: calendar_usable(game_time).
-bool calendar_usable(const GameTime& game_time);
-CalendarTime calendar_at(const GameTime& game_time, double time);
+ACLIGHT_API bool calendar_usable(const GameTime& game_time);
+ACLIGHT_API CalendarTime calendar_at(const GameTime& game_time, double time);
 
 // The stateful GameTime::UseTime driver (spec §1.3, §1.4). Starts from the retail constructor
 // state: time_of_day_begin = −1 and time_of_next_event = 0.
-class CalendarClock {
+class ACLIGHT_API CalendarClock {
  public:
   explicit CalendarClock(Calendar calendar) : cal_(std::move(calendar)) {}
 

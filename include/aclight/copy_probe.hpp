@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <span>
 
+#include "aclight/export.hpp"
+
 namespace aclight {
 
 // One copy of `src` into `dst` (the same size; a mismatch stops the program), split into
@@ -14,12 +16,12 @@ namespace aclight {
 // signal releases. Returns the seconds from that signal to the last thread's finish, so thread
 // creation is not counted. `streaming` writes with non-temporal stores where the CPU has them
 // (SSE2), which skips the read-for-ownership of the destination; otherwise memcpy.
-double timed_copy(std::span<const std::uint8_t> src, std::span<std::uint8_t> dst, unsigned threads,
-                  bool streaming = false);
+ACLIGHT_API double timed_copy(std::span<const std::uint8_t> src, std::span<std::uint8_t> dst,
+                              unsigned threads, bool streaming = false);
 
 // Memory bandwidth in bytes per second: the best of `repeats` memcpy copies (timed_copy) of a
 // `bytes` buffer (at least 4096) on `threads` threads (0: every hardware thread), counted as
 // bytes read + bytes written. Every page is touched before the first copy.
-double measure_copy_bandwidth(std::size_t bytes, unsigned threads, int repeats = 5);
+ACLIGHT_API double measure_copy_bandwidth(std::size_t bytes, unsigned threads, int repeats = 5);
 
 }  // namespace aclight

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight {
@@ -68,7 +69,7 @@ struct DatTreeStats {
   std::size_t entries = 0;
 };
 
-class DatFile {
+class ACLIGHT_API DatFile {
  public:
   // Maps and validates a dat: magic (ToD at 0x140, else pre-ToD at 0x12C), block size in
   // [kDatMinBlockSize, kDatMaxBlockSize], header file size not larger than the real size, and a
@@ -122,7 +123,7 @@ struct DatWriterOptions {
   bool pre_tod = false;  // write the §1.5 layout (no compression possible there)
 };
 
-class DatWriter {
+class ACLIGHT_API DatWriter {
  public:
   explicit DatWriter(DatWriterOptions options = {}) : options_(options) {}
   // Adds or replaces a record (the last one added with an id wins).

@@ -3,8 +3,11 @@
 // documented C++ API); internal helpers stay private to the library.
 #pragma once
 
+// aclight.h defines the same macro for C; whichever comes first defines it.
+#ifndef ACLIGHT_API
 #if defined(_WIN32)
 #define ACLIGHT_API
 #else
 #define ACLIGHT_API __attribute__((visibility("default")))
+#endif
 #endif

@@ -10,14 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight {
 
 // Writes bytes to `path` atomically (unique temporary file in the same directory, fsync, then
 // rename). Errors name the path and the system's reason.
-Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);
+ACLIGHT_API Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);
 // Reads a whole file.
-Result<std::vector<std::uint8_t>> read_file(const std::string& path);
+ACLIGHT_API Result<std::vector<std::uint8_t>> read_file(const std::string& path);
 
 }  // namespace aclight

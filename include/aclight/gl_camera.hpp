@@ -4,17 +4,18 @@
 
 #include <array>
 
+#include "aclight/export.hpp"
 #include "aclight/types.hpp"
 
 namespace aclight {
 
 // Column-major 4×4 matrix (OpenGL convention: m[4·col + row]).
-struct Mat4 {
+struct ACLIGHT_API Mat4 {
   std::array<float, 16> m{};
   static Mat4 identity();
 };
-Mat4 operator*(const Mat4& a, const Mat4& b);
-Mat4 inverse(const Mat4& a);
+ACLIGHT_API Mat4 operator*(const Mat4& a, const Mat4& b);
+ACLIGHT_API Mat4 inverse(const Mat4& a);
 
 struct Bounds3 {
   Vec3 min, max;
@@ -22,7 +23,7 @@ struct Bounds3 {
 
 struct TerrainScene;  // aclight/gl_renderer.hpp
 
-struct Camera {
+struct ACLIGHT_API Camera {
   Mat4 view;
   Mat4 proj;
   Vec3 eye;

@@ -6,11 +6,12 @@
 #include <memory>
 #include <string>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight {
 
-class GlContext {
+class ACLIGHT_API GlContext {
  public:
   // Creates an OpenGL 3.3 core context on EGL's surfaceless platform
   // (EGL_MESA_platform_surfaceless), falling back to the default EGL display, and makes it current

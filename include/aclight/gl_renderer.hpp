@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/gl_camera.hpp"
 #include "aclight/gl_context.hpp"
 #include "aclight/image.hpp"
@@ -32,13 +33,13 @@ struct TerrainScene {
   Bounds3 bounds;  // scene-relative, over every vertex
 };
 // Full-resolution blocks (poly size 1) for each landblock, with `height_table`.
-TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
-                                std::span<const float, 256> height_table);
+ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                            std::span<const float, 256> height_table);
 
 enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
 // A flat albedo per terrain type (bits 2–6 of the terrain word; docs/terrain.md): greens for
 // grass, browns for dirt, greys for rock, blues for water, white for snow. Not retail textures.
-Color8 terrain_albedo(int terrain_type);
+ACLIGHT_API Color8 terrain_albedo(int terrain_type);
 
 struct TerrainRenderSettings {
   int width = 512;
@@ -52,7 +53,7 @@ struct TerrainRenderSettings {
 };
 
 // Uploads a scene once and renders frames of it into an offscreen framebuffer.
-class TerrainRenderer {
+class ACLIGHT_API TerrainRenderer {
  public:
   static Result<std::unique_ptr<TerrainRenderer>> create(GlContext& context,
                                                          const TerrainScene& scene, int width,
@@ -71,8 +72,8 @@ class TerrainRenderer {
 };
 
 // One frame to an image: create + draw + read_image.
-Result<RgbaImage> render_terrain(GlContext& context, const TerrainScene& scene,
-                                 const AtmosphereSnapshot& snapshot,
-                                 const TerrainRenderSettings& settings);
+ACLIGHT_API Result<RgbaImage> render_terrain(GlContext& context, const TerrainScene& scene,
+                                             const AtmosphereSnapshot& snapshot,
+                                             const TerrainRenderSettings& settings);
 
 }  // namespace aclight

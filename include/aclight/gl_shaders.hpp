@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/gl_context.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/result.hpp"
@@ -17,9 +18,9 @@ namespace aclight {
 
 // kInterior: env cells and objects indoors, D3D hardware lights (interior.vert, docs/interior.md).
 enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky, kInterior };
-std::span<const ProgramKind> all_program_kinds();
+ACLIGHT_API std::span<const ProgramKind> all_program_kinds();
 // "terrain", "mesh", "mesh_instanced", "sky", "interior"
-std::string_view program_name(ProgramKind kind);
+ACLIGHT_API std::string_view program_name(ProgramKind kind);
 
 // Compile-time variants of a program (the defines of shaders/lighting.glsl).
 struct ShaderVariant {
@@ -30,16 +31,19 @@ struct ShaderVariant {
 };
 // retail-terrain truncates to bytes before interpolation (docs/lighting.md "Bytes"); legacy-mesh
 // lights per pixel; the other presets light per vertex in float.
-ShaderVariant shader_variant_for(const LightingModel& model, UboLayout layout = UboLayout::kB);
+ACLIGHT_API ShaderVariant shader_variant_for(const LightingModel& model,
+                                             UboLayout layout = UboLayout::kB);
 
 // A stage's source as the driver gets it: the embedded file with its `#include "x"` lines
 // replaced by the embedded x (recursively, once per file) and the variant's defines after
 // #version. `fragment` selects the fragment stage, otherwise the vertex stage.
-Result<std::string> shader_source(ProgramKind kind, bool fragment, const ShaderVariant& variant);
+ACLIGHT_API Result<std::string> shader_source(ProgramKind kind, bool fragment,
+                                              const ShaderVariant& variant);
 // The names of the embedded shader files (stages and includes).
-std::vector<std::string> embedded_shader_names();
+ACLIGHT_API std::vector<std::string> embedded_shader_names();
 
 // Compiles and links a program on the current context; the error carries the driver's log.
-Status check_program(GlContext& context, ProgramKind kind, const ShaderVariant& variant);
+ACLIGHT_API Status check_program(GlContext& context, ProgramKind kind,
+                                 const ShaderVariant& variant);
 
 }  // namespace aclight

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight {
@@ -22,13 +23,13 @@ inline constexpr std::uint64_t kMaxPngPixels = std::uint64_t{1} << 28;
 
 // Reads any PNG (grey, palette, 16-bit, with or without alpha) as 8-bit RGBA. Errors name the
 // file and what libpng reported.
-Result<RgbaImage> read_png_rgba(const std::string& path);
+ACLIGHT_API Result<RgbaImage> read_png_rgba(const std::string& path);
 // The same from PNG bytes in memory; `name` stands for the source in error messages.
-Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes,
-                                  const std::string& name = "PNG data");
+ACLIGHT_API Result<RgbaImage> decode_png_rgba(std::span<const std::uint8_t> bytes,
+                                              const std::string& name = "PNG data");
 // Encodes an 8-bit RGBA PNG in memory (the image's buffer must match its size).
-Result<std::vector<std::uint8_t>> encode_png_rgba(const RgbaImage& image);
+ACLIGHT_API Result<std::vector<std::uint8_t>> encode_png_rgba(const RgbaImage& image);
 // Writes an 8-bit RGBA PNG with write_file_atomic (aclight/file_io.hpp).
-Status write_png_rgba(const std::string& path, const RgbaImage& image);
+ACLIGHT_API Status write_png_rgba(const std::string& path, const RgbaImage& image);
 
 }  // namespace aclight

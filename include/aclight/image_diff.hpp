@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/image.hpp"
 #include "aclight/result.hpp"
 
@@ -21,16 +22,16 @@ struct Lab {
 
 // One sRGB byte triple → CIELAB (D65 white): IEC 61966-2-1 decoding, the sRGB primaries' XYZ
 // matrix, CIE 1976 L*a*b*. docs/diff.md gives the constants.
-Lab srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+ACLIGHT_API Lab srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 
 // CIE ΔE2000 with kL = kC = kH = 1, as defined in CIE 142-2001 and written out, with the
 // implementation notes and test pairs used in tests/image, by G. Sharma, W. Wu, E. N. Dalal,
 // "The CIEDE2000 color-difference formula: implementation notes, supplementary test data, and
 // mathematical observations", Color Research & Application 30(1):21-30, 2005.
-double delta_e2000(const Lab& x, const Lab& y);
+ACLIGHT_API double delta_e2000(const Lab& x, const Lab& y);
 
 enum class WarmthVerdict : std::uint8_t { kNeutral, kWarmer, kCooler };
-std::string_view warmth_verdict_name(WarmthVerdict v);  // "neutral", "warmer", "cooler"
+ACLIGHT_API std::string_view warmth_verdict_name(WarmthVerdict v);  // "neutral", "warmer", "cooler"
 
 // Mean |warmth| (bytes) at or below which the verdict is neutral.
 inline constexpr double kWarmthThreshold = 1.0;
@@ -50,6 +51,6 @@ struct ImageDiff {
 
 // B compared with A ("how does B differ from A"). Alpha is ignored. Images of different sizes,
 // or empty images, are an error.
-Result<ImageDiff> diff_images(const RgbaImage& a, const RgbaImage& b);
+ACLIGHT_API Result<ImageDiff> diff_images(const RgbaImage& a, const RgbaImage& b);
 
 }  // namespace aclight

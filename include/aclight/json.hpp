@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
 
@@ -27,17 +28,17 @@ namespace aclight {
 // of range, version != 3, a parts_mask that disagrees with the presence of "sky", a
 // land_height_table that is not 256 long, or a replace whose object_index is out of range are
 // errors naming the JSON path.
-Result<Region> region_from_json(std::string_view text);
+ACLIGHT_API Result<Region> region_from_json(std::string_view text);
 
 // Writes region JSON. indent < 0 writes one line; otherwise `indent` spaces per level.
-std::string region_to_json(const Region& region, int indent = 2);
+ACLIGHT_API std::string region_to_json(const Region& region, int indent = 2);
 
 // Helpers, public because the CLI and tests use them.
-std::string format_float_shortest(float value);    // "0.16", "24.0", "-0.0", "1e+30"
-std::string format_double_shortest(double value);  // same for doubles
-std::string cp1252_to_utf8(std::string_view bytes);
-Result<std::string> utf8_to_cp1252(std::string_view utf8);
-std::string base64_encode(std::span<const std::uint8_t> bytes);
-Result<std::vector<std::uint8_t>> base64_decode(std::string_view text);
+ACLIGHT_API std::string format_float_shortest(float value);    // "0.16", "24.0", "-0.0", "1e+30"
+ACLIGHT_API std::string format_double_shortest(double value);  // same for doubles
+ACLIGHT_API std::string cp1252_to_utf8(std::string_view bytes);
+ACLIGHT_API Result<std::string> utf8_to_cp1252(std::string_view utf8);
+ACLIGHT_API std::string base64_encode(std::span<const std::uint8_t> bytes);
+ACLIGHT_API Result<std::vector<std::uint8_t>> base64_decode(std::string_view text);
 
 }  // namespace aclight

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight {
@@ -43,7 +44,7 @@ constexpr std::uint32_t landblock_id(int block_x, int block_y) {
 }
 
 // Decodes a 252-byte landblock record (a shorter record is an error naming the offset).
-Result<Landblock> decode_landblock(std::span<const std::uint8_t> bytes);
-std::vector<std::uint8_t> encode_landblock(const Landblock& block);
+ACLIGHT_API Result<Landblock> decode_landblock(std::span<const std::uint8_t> bytes);
+ACLIGHT_API std::vector<std::uint8_t> encode_landblock(const Landblock& block);
 
 }  // namespace aclight

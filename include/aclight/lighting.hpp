@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/types.hpp"
 
 namespace aclight {
@@ -45,7 +46,7 @@ enum class LightingModelKind : std::uint8_t {
   kLegacySky,      // older clients' sky
 };
 
-struct LightingModel {
+struct ACLIGHT_API LightingModel {
   LightingModelKind kind = LightingModelKind::kRetailTerrain;
 
   // retail-object: SetWorldAmbientLight scales only red (spec §5.4, [uncertain]); false scales
@@ -81,7 +82,7 @@ struct LightingModel {
 };
 
 // Every preset name, in the order of LightingModelKind.
-std::span<const std::string_view> lighting_model_names();
+ACLIGHT_API std::span<const std::string_view> lighting_model_names();
 
 // The per-frame constants, computed once per relight and never per vertex. Every model reduces
 // to the same per-vertex form (operation order in light_vertex):
@@ -97,7 +98,8 @@ struct FrameLighting {
   friend bool operator==(const FrameLighting&, const FrameLighting&) = default;
 };
 
-FrameLighting make_frame_lighting(const LightingState& state, const LightingModel& model);
+ACLIGHT_API FrameLighting make_frame_lighting(const LightingState& state,
+                                              const LightingModel& model);
 
 // The scalar reference: the definition every batch path and the GLSL path reproduce bit for bit.
 // In float, no fused multiply-add, exactly in this order (docs/lighting.md "Operation order"):
@@ -105,14 +107,14 @@ FrameLighting make_frame_lighting(const LightingState& state, const LightingMode
 //   d   = dot > floor ? dot : floor           // max(dot, floor)
 //   c   = sun_rgb.c*d + ambient_rgb.c         // per channel: one multiply, then one add
 //   c   = c < ceiling ? c : ceiling           // min(c, ceiling)
-Rgb light_vertex(const FrameLighting& frame, Vec3 normal);
+ACLIGHT_API Rgb light_vertex(const FrameLighting& frame, Vec3 normal);
 
 // Float → byte as retail's vertex diffuse: clamp to [0, 1] (NaN → 0), then truncate, not round:
 // byte = trunc(double(c)·255.0) (spec §4.10 item 3). Computed in float so GLSL can reproduce it
 // exactly: k = floor(c·255f); byte = (c·256f − k >= c) ? k : k − 1 (docs/lighting.md "Bytes").
 // Alpha is 255.
-std::uint8_t to_byte(float c);
-Rgba8 to_rgba8(Rgb c);
+ACLIGHT_API std::uint8_t to_byte(float c);
+ACLIGHT_API Rgba8 to_rgba8(Rgb c);
 
 // Normal layouts for the batch kernels.
 struct NormalsSoA {
@@ -125,9 +127,9 @@ struct NormalsSoA {
 //   component = float(int8) * float(1/127)     float(1/127) = 0x3C010204, one float multiply
 // (-128, which pack_normal never writes, decodes to -1.0078740; GLSL must write the multiply
 // out rather than use unpackSnorm4x8, which divides and clamps).
-Vec3 unpack_normal(std::uint32_t packed);
+ACLIGHT_API Vec3 unpack_normal(std::uint32_t packed);
 // Encoding: each component clamped to [-1, 1], times 127, rounded to nearest (ties away from 0).
-std::uint32_t pack_normal(Vec3 n);
+ACLIGHT_API std::uint32_t pack_normal(Vec3 n);
 
 struct BatchOptions {
   // 0: the pool's default (every hardware thread) for batches large enough to pay for it;
@@ -145,28 +147,31 @@ struct BatchOptions {
 // there are normals (SoA: x, y and z all of that size); a size mismatch is a precondition
 // violation that stops the program in every build (ACLIGHT_CHECK, docs/architecture.md
 // "Errors"). Input and output must not overlap.
-void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rgb> out,
-                    BatchOptions options = {});
-void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, std::span<Rgb> out,
-                    BatchOptions options = {});
-void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rgba8> out,
-                    BatchOptions options = {});
-void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals, std::span<Rgba8> out,
-                    BatchOptions options = {});
-void light_vertices_packed(const FrameLighting& frame, std::span<const std::uint32_t> normals,
-                           std::span<Rgba8> out, BatchOptions options = {});
-void light_vertices_packed(const FrameLighting& frame, std::span<const std::uint32_t> normals,
-                           std::span<Rgb> out, BatchOptions options = {});
+ACLIGHT_API void light_vertices(const FrameLighting& frame, NormalsSoA normals, std::span<Rgb> out,
+                                BatchOptions options = {});
+ACLIGHT_API void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals,
+                                std::span<Rgb> out, BatchOptions options = {});
+ACLIGHT_API void light_vertices(const FrameLighting& frame, NormalsSoA normals,
+                                std::span<Rgba8> out, BatchOptions options = {});
+ACLIGHT_API void light_vertices(const FrameLighting& frame, std::span<const Vec3> normals,
+                                std::span<Rgba8> out, BatchOptions options = {});
+ACLIGHT_API void light_vertices_packed(const FrameLighting& frame,
+                                       std::span<const std::uint32_t> normals, std::span<Rgba8> out,
+                                       BatchOptions options = {});
+ACLIGHT_API void light_vertices_packed(const FrameLighting& frame,
+                                       std::span<const std::uint32_t> normals, std::span<Rgb> out,
+                                       BatchOptions options = {});
 
 // The plain scalar loop (light_vertex per vertex, one thread, no SIMD): the baseline the
 // benchmark compares against, and a reference for tests.
-void light_vertices_scalar(const FrameLighting& frame, std::span<const Vec3> normals,
-                           std::span<Rgb> out);
-void light_vertices_scalar_packed(const FrameLighting& frame,
-                                  std::span<const std::uint32_t> normals, std::span<Rgba8> out);
+ACLIGHT_API void light_vertices_scalar(const FrameLighting& frame, std::span<const Vec3> normals,
+                                       std::span<Rgb> out);
+ACLIGHT_API void light_vertices_scalar_packed(const FrameLighting& frame,
+                                              std::span<const std::uint32_t> normals,
+                                              std::span<Rgba8> out);
 
 // The SIMD target the batch kernels dispatch to on this machine, e.g. "AVX3", "AVX2", "SSE4",
 // "EMU128" (Highway's names).
-std::string_view lighting_simd_target();
+ACLIGHT_API std::string_view lighting_simd_target();
 
 }  // namespace aclight

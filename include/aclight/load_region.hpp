@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "aclight/export.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
 
@@ -14,10 +15,10 @@ namespace aclight {
 // region"): the Dereth calendar and sample day groups whose group 0 is the Sunny group. Parsed
 // once; the data is part of the build, so a copy that does not parse stops the program with a
 // message (a build defect, like any other embedded data; never bad input).
-const Region& builtin_region();
+ACLIGHT_API const Region& builtin_region();
 
 // Loads a REGION argument, decided by content, not by name: the word "builtin", a
 // client_portal.dat path (record 0x13000000), a raw Region record, or a region JSON path.
-Result<Region> load_region(const std::string& path_or_builtin);
+ACLIGHT_API Result<Region> load_region(const std::string& path_or_builtin);
 
 }  // namespace aclight

@@ -8,13 +8,15 @@
 #include <string>
 #include <string_view>
 
+#include "aclight/export.hpp"
+
 namespace aclight {
 
 // "0x%08X": 0x13000000 -> "0x13000000", 5 -> "0x00000005".
-std::string format_record_id(std::uint32_t id);
+ACLIGHT_API std::string format_record_id(std::uint32_t id);
 
 // "0x…"/"0X…" hex or decimal, the whole string, at most 32 bits; nullopt for anything else
 // (empty, a sign, trailing text, a value above 0xFFFFFFFF).
-std::optional<std::uint32_t> parse_record_id(std::string_view text);
+ACLIGHT_API std::optional<std::uint32_t> parse_record_id(std::string_view text);
 
 }  // namespace aclight

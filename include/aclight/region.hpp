@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 #include "aclight/types.hpp"
 
@@ -127,9 +128,9 @@ struct Region {
 };
 
 // Decodes a Region record (the inflated record bytes). Errors name the byte offset.
-Result<Region> decode_region(std::span<const std::uint8_t> bytes);
+ACLIGHT_API Result<Region> decode_region(std::span<const std::uint8_t> bytes);
 // Encodes a Region record; encode_region(decode_region(x)) == x byte for byte.
-std::vector<std::uint8_t> encode_region(const Region& region);
+ACLIGHT_API std::vector<std::uint8_t> encode_region(const Region& region);
 
 // DESIGN.md "Names": a SkyTimeOfDay with both forms of each colour, raw bytes and brightness
 // scalars, and the pre-multiplied compatibility values.
@@ -147,6 +148,6 @@ struct SkyKeyframe {
   Color8 world_fog_color;
   bool world_fog = false;
 };
-SkyKeyframe convert_time_of_day(const SkyTimeOfDay& tod);
+ACLIGHT_API SkyKeyframe convert_time_of_day(const SkyTimeOfDay& tod);
 
 }  // namespace aclight

@@ -11,6 +11,8 @@
 #include <utility>
 #include <variant>
 
+#include "aclight/export.hpp"
+
 namespace aclight {
 
 enum class ErrorCode : std::uint8_t {
@@ -38,7 +40,7 @@ enum class ErrorCode : std::uint8_t {
 };
 
 // A short stable name for the code ("truncated", "bad_magic", ...).
-const char* error_code_name(ErrorCode code);
+ACLIGHT_API const char* error_code_name(ErrorCode code);
 
 struct Error {
   ErrorCode code;

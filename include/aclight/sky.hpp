@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aclight/calendar.hpp"
+#include "aclight/export.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
@@ -88,11 +89,13 @@ struct SkyOptions {
 // Day group (spec §2.3, ac-formats §5.3).
 
 // x = (uint32)(1782775218·(d + P·Y) − 1967253934), 32-bit wrapping.
-std::uint32_t day_group_hash(std::int32_t day, std::int32_t days_per_year, std::int32_t year);
+ACLIGHT_API std::uint32_t day_group_hash(std::int32_t day, std::int32_t days_per_year,
+                                         std::int32_t year);
 // g = (x·num_groups) >> 32 (exact form of floor(x·2⁻³²·n)); 0 when g >= num_groups or n == 0.
-int present_day_group(std::int32_t day, std::int32_t days_per_year, std::int32_t year,
-                      std::size_t num_groups);
-int present_day_group(const SkyDesc& sky, const CalendarTime& when, std::int32_t days_per_year);
+ACLIGHT_API int present_day_group(std::int32_t day, std::int32_t days_per_year, std::int32_t year,
+                                  std::size_t num_groups);
+ACLIGHT_API int present_day_group(const SkyDesc& sky, const CalendarTime& when,
+                                  std::int32_t days_per_year);
 
 // ---------------------------------------------------------------------------------------------
 // Keyframe bracketing (spec §2.4).
@@ -102,15 +105,18 @@ struct Bracket {
   float ratio = 0.0f;      // not clamped (negative before key 0; inf/NaN if last.begin == 1)
 };
 // nullopt when the group has no keyframes (retail returns 0).
-std::optional<Bracket> bracket(const DayGroup& group, float t, const SkyOptions& options = {});
+ACLIGHT_API std::optional<Bracket> bracket(const DayGroup& group, float t,
+                                           const SkyOptions& options = {});
 
 // Per-byte colour lerp of spec §2.5 item 2: low8(trunc((A − B)·r + B)) for R, G, B; alpha 0xFF.
-Color8 lerp_color(Color8 before, Color8 after, float ratio, const SkyOptions& options = {});
+ACLIGHT_API Color8 lerp_color(Color8 before, Color8 after, float ratio,
+                              const SkyOptions& options = {});
 
 // ---------------------------------------------------------------------------------------------
 // Lighting (spec §2.5): ambient level and colour, sun vector (length dir_bright) and colour.
 // No keyframes: ambient 0.3f, colours 0xFFFFFFFF, sun (0.5f, 0, 0.8f).
-LightingState interpolate_lighting(const DayGroup& group, float t, const SkyOptions& options = {});
+ACLIGHT_API LightingState interpolate_lighting(const DayGroup& group, float t,
+                                               const SkyOptions& options = {});
 
 // The lerped sun angles in degrees (spec §2.5 items 4–5, before the radian conversion): what
 // GetLighting feeds to sin/cos. Defaults (no keyframes) are those of the fallback vector
@@ -119,19 +125,19 @@ struct SunAngles {
   double heading = 0.0;  // compass degrees, not wrapped
   double pitch = 0.0;    // degrees above the horizon
 };
-SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options = {});
+ACLIGHT_API SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options = {});
 
 // Fog (spec §2.6): nullopt unless both bracketing keyframes have world_fog != 0.
-std::optional<FogState> interpolate_fog(const DayGroup& group, float t,
-                                        const SkyOptions& options = {});
+ACLIGHT_API std::optional<FogState> interpolate_fog(const DayGroup& group, float t,
+                                                    const SkyOptions& options = {});
 
 // Sky objects (spec §2.7): one CelestialPosition per sky object of the group, with the window,
 // the arc rotation and the replaces of the previous keyframe (lerps need the next keyframe too).
-std::vector<SkyObjectState> sky_objects(const DayGroup& group, float t,
-                                        const SkyOptions& options = {});
+ACLIGHT_API std::vector<SkyObjectState> sky_objects(const DayGroup& group, float t,
+                                                    const SkyOptions& options = {});
 
 // The object ambient intensity of spec §3.4 item 4 / §3.7: float(sqrt(z² + y² + x²)·0.2 + level).
-float object_ambient_intensity(float ambient_level, Vec3 sun);
+ACLIGHT_API float object_ambient_intensity(float ambient_level, Vec3 sun);
 
 // Retail LScape minimum ambient level LSCAPE_LIGHT_MINIMUM (spec §3.1).
 inline constexpr float kMinAmbientLevel = 0.2f;
@@ -148,13 +154,13 @@ struct Moment {
 // group, the day group comes from day 0 of the region's zero year; with server_seconds, from the
 // calendar. With both, the calendar comes from server_seconds and the day fraction from t.
 // Errors: no SkyDesc, no day groups, group out of range, an unusable calendar, neither time given.
-Result<AtmosphereSnapshot> snapshot_at(const Region& region, const Moment& moment,
-                                       const SkyOptions& options = {});
+ACLIGHT_API Result<AtmosphereSnapshot> snapshot_at(const Region& region, const Moment& moment,
+                                                   const SkyOptions& options = {});
 
 // Fills the snapshot's lighting fields from a LightingState (pre-multiplied colours, |S|, object
 // ambient outdoors).
-void set_snapshot_lighting(AtmosphereSnapshot& snapshot, float ambient_level_raw,
-                           const LightingState& lighting);
+ACLIGHT_API void set_snapshot_lighting(AtmosphereSnapshot& snapshot, float ambient_level_raw,
+                                       const LightingState& lighting);
 
 // ---------------------------------------------------------------------------------------------
 // SkyClock: the stateful per-frame driver (spec §1.4, §3.2–§3.7, §6.2).
@@ -169,14 +175,14 @@ struct EnvironsOverride {
   bool radar_blanked = false;
 };
 // nullopt for option 0 (override off), for 101–124 (sounds only) and unknown options.
-std::optional<EnvironsOverride> environs_option(int option);
+ACLIGHT_API std::optional<EnvironsOverride> environs_option(int option);
 
 struct SkyClockOptions {
   SkyOptions sky;
   bool continuous_relighting = false;  // NON-RETAIL: a tick and a light tick on every advance()
 };
 
-class SkyClock {
+class ACLIGHT_API SkyClock {
  public:
   explicit SkyClock(SkyClockOptions options = {});
 

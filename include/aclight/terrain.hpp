@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/types.hpp"
 
@@ -40,15 +41,15 @@ struct BlockOrient {
   BlockDirection trans_dir = BlockDirection::kInViewerBlock;
   friend bool operator==(const BlockOrient&, const BlockOrient&) = default;
 };
-BlockOrient block_orient(int dx, int dy);
+ACLIGHT_API BlockOrient block_orient(int dx, int dy);
 
 // The retail split-diagonal hash of global cell (gx, gy) (spec §4.6 item 3) and its cut bit:
 // true = the SW–NE diagonal.
-std::uint32_t split_hash(std::uint32_t gx, std::uint32_t gy);
-bool sw_to_ne_cut(std::uint32_t gx, std::uint32_t gy);
+ACLIGHT_API std::uint32_t split_hash(std::uint32_t gx, std::uint32_t gy);
+ACLIGHT_API bool sw_to_ne_cut(std::uint32_t gx, std::uint32_t gy);
 
 // make_plane for a triangle, with the double/float storage points of spec §4.7 item 2.
-Plane make_plane(Vec3 v0, Vec3 v1, Vec3 v2);
+ACLIGHT_API Plane make_plane(Vec3 v0, Vec3 v1, Vec3 v2);
 
 // One generated CLandBlockStruct. Vertex index v = x·side_vertex_count + y (x east, y north);
 // cell index c = j + i·side_cell_count; triangles 2c and 2c+1 belong to cell c.
@@ -73,20 +74,20 @@ struct TerrainBlock {
 // CLandBlockStruct::generate + calc_lighting's normal pass. poly_size must be 1, 2, 4 or 8
 // (checked in every build: any other value stops the program); trans_dir applies TransAdjust (spec
 // §4.5) where retail does (poly size 2 or 4). The block id used for the split hash is `block.id`.
-TerrainBlock build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
-                                 int poly_size = 1,
-                                 BlockDirection trans_dir = BlockDirection::kInViewerBlock);
+ACLIGHT_API TerrainBlock
+build_terrain_block(const Landblock& block, std::span<const float, 256> height_table,
+                    int poly_size = 1, BlockDirection trans_dir = BlockDirection::kInViewerBlock);
 // The same into `out`, reusing its storage: a loop over many blocks allocates nothing after the
 // first (every field of `out` is overwritten).
-void build_terrain_block(TerrainBlock& out, const Landblock& block,
-                         std::span<const float, 256> height_table, int poly_size = 1,
-                         BlockDirection trans_dir = BlockDirection::kInViewerBlock);
+ACLIGHT_API void build_terrain_block(TerrainBlock& out, const Landblock& block,
+                                     std::span<const float, 256> height_table, int poly_size = 1,
+                                     BlockDirection trans_dir = BlockDirection::kInViewerBlock);
 
 // Recomputes planes and vertex normals from the current positions (AdjPlanes + the normal
 // pass of calc_lighting); build_terrain_block calls it.
-void compute_planes_and_normals(TerrainBlock& block);
+ACLIGHT_API void compute_planes_and_normals(TerrainBlock& block);
 
 // The cell id of land cell (i, j) at full resolution (spec §4.6 item 6).
-std::uint32_t land_cell_id(std::uint32_t block_id, int i, int j);
+ACLIGHT_API std::uint32_t land_cell_id(std::uint32_t block_id, int i, int j);
 
 }  // namespace aclight

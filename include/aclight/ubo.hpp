@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "aclight/export.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/sky.hpp"
 
@@ -41,7 +42,7 @@ struct SceneLight {
 };
 static_assert(sizeof(SceneLight) == 32);
 
-struct SceneLightingUbo {
+struct ACLIGHT_API SceneLightingUbo {
   Std140Vec4 cell_ambient;        // offset 0
   SceneLight lights[kMaxLights];  // offset 16, stride 32; lights[0] is the sun, 1..7 reserved
   float ndotl_floor = 0.0f;       // offset 272: d = max(N·L, ndotl_floor)

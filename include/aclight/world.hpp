@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/region.hpp"
@@ -30,7 +31,7 @@ struct WorldSource {
 using WorldProgress =
     std::function<void(std::string_view stage, std::size_t done, std::size_t total)>;
 
-struct RelightWorldOptions {
+struct ACLIGHT_API RelightWorldOptions {
   unsigned threads = 0;  // 0: every hardware thread
   // Relight passes after the first, over the same normals into the same colours, each timed
   // (WorldLighting::relight_passes): a client relights on every light tick, so the median of
@@ -60,12 +61,13 @@ struct WorldLighting {
 
 // The relight of every block under `snapshot`'s lighting. Heights use the region's
 // land_height_table. A record that does not decode is an error naming its id.
-Result<WorldLighting> relight_world(const WorldSource& source, const Region& region,
-                                    const AtmosphereSnapshot& snapshot,
-                                    const RelightWorldOptions& options = {});
+ACLIGHT_API Result<WorldLighting> relight_world(const WorldSource& source, const Region& region,
+                                                const AtmosphereSnapshot& snapshot,
+                                                const RelightWorldOptions& options = {});
 
 // Writes the colours in the layout of docs/relight-world.md through a temporary file renamed
 // into place. Returns the number of bytes written.
-Result<std::uint64_t> write_world_lighting(const std::string& path, const WorldLighting& world);
+ACLIGHT_API Result<std::uint64_t> write_world_lighting(const std::string& path,
+                                                       const WorldLighting& world);
 
 }  // namespace aclight

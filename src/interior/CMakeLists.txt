@@ -17,10 +17,3 @@ target_sources(aclight PRIVATE
   materials.cpp
   hardware_lighting_ubo.cpp
   d3d_vertex_lighting.cpp)
-
-if(ACLIGHT_BUILD_FUZZ)
-  # As for the lighting kernels (src/lighting/CMakeLists.txt): no fuzz target bakes, and clang's
-  # UBSan over Highway's per-target code is slow to build; the asan preset tests it under both.
-  set_source_files_properties(bake_kernels.cpp TARGET_DIRECTORY aclight
-                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
-endif()

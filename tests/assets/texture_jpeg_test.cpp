@@ -113,7 +113,9 @@ TEST(TextureJpeg, GarbageTruncationAndSizeLimitsAreErrors) {
   auto jpeg = encode_jpeg(32, 32, 3);
   jpeg.resize(jpeg.size() / 3);  // cut inside the header or the scan: an error or a decode
   auto cut = decode_texture(jpeg_surface(jpeg), nullptr);
-  if (cut.ok()) EXPECT_EQ(cut->width, 32);
+  if (cut.ok()) {
+    EXPECT_EQ(cut->width, 32);
+  }
 
   TextureDecodeOptions small;
   small.max_pixels = 32 * 32 - 1;

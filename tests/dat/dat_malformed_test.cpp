@@ -64,7 +64,9 @@ class DatMalformed : public ::testing::Test {
   }
   void expect_names(const Error& e, const std::string& id_hex, std::uint64_t offset) {
     EXPECT_NE(e.message.find(path_), std::string::npos) << e.message;
-    if (!id_hex.empty()) EXPECT_NE(e.message.find(id_hex), std::string::npos) << e.message;
+    if (!id_hex.empty()) {
+      EXPECT_NE(e.message.find(id_hex), std::string::npos) << e.message;
+    }
     EXPECT_NE(e.message.find("byte offset " + std::to_string(offset)), std::string::npos)
         << e.message;
   }

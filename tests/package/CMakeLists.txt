@@ -24,3 +24,7 @@ else()
 endif()
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
   ENVIRONMENT "${ACLIGHT_CONSUMER_ENV}")
+
+# libaclight.so exports the C API and the ACLIGHT_API C++ API only (hidden visibility).
+add_test(NAME shared_library_exports
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.py $<TARGET_FILE:aclight_shared>)
