@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "aclight/dat.hpp"
+#include "aclight/export.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
 
@@ -103,36 +104,38 @@ struct SyntheticAssetsOptions {
 // The region written as 0x13000000: `base` with every day group's sky object i pointed at
 // kSynthSkyObjects[i % 7] (the builtin region already names exactly these ids, so for it this
 // changes nothing). Other fields are kept.
-Region synthetic_sky_region(const Region& base);
+ACLIGHT_API Region synthetic_sky_region(const Region& base);
 
 // One function per asset group; each adds its records (every id above that belongs to it).
-void add_synthetic_textures(DatWriter& portal, const SyntheticAssetsOptions& options = {});
-void add_synthetic_sky(DatWriter& portal, const SyntheticAssetsOptions& options = {});
-void add_synthetic_objects(DatWriter& portal, const SyntheticAssetsOptions& options = {});
+ACLIGHT_API void add_synthetic_textures(DatWriter& portal,
+                                        const SyntheticAssetsOptions& options = {});
+ACLIGHT_API void add_synthetic_sky(DatWriter& portal, const SyntheticAssetsOptions& options = {});
+ACLIGHT_API void add_synthetic_objects(DatWriter& portal,
+                                       const SyntheticAssetsOptions& options = {});
 // The Environment (portal) and the three EnvCells, their LandBlockInfo and level landblock (cell).
-void add_synthetic_dungeon(DatWriter& portal, DatWriter& cell,
-                           const SyntheticAssetsOptions& options = {});
+ACLIGHT_API void add_synthetic_dungeon(DatWriter& portal, DatWriter& cell,
+                                       const SyntheticAssetsOptions& options = {});
 // The builtin landscape's landblocks (heights through `region`'s height table, as
 // builtin_terrain does) and the LandBlockInfo of kSynthOutdoorBlock with the tree and house
 // standing on the ground.
-Status add_synthetic_landscape(DatWriter& cell, const Region& region,
-                               const SyntheticAssetsOptions& options = {});
+ACLIGHT_API Status add_synthetic_landscape(DatWriter& cell, const Region& region,
+                                           const SyntheticAssetsOptions& options = {});
 
 // DatWriterOptions of an end-of-retail portal (block size 1024, data set 1) and cell (256, 2) dat.
-DatWriterOptions synthetic_portal_dat_options();
-DatWriterOptions synthetic_cell_dat_options();
+ACLIGHT_API DatWriterOptions synthetic_portal_dat_options();
+ACLIGHT_API DatWriterOptions synthetic_cell_dat_options();
 
 // The two dats in memory: the portal dat (textures, sky, objects, the dungeon's Environment and
 // synthetic_sky_region(region)) and the cell dat (landscape, LandBlockInfos, EnvCells).
 struct SyntheticAssetDats {
   std::vector<std::uint8_t> portal, cell;
 };
-Result<SyntheticAssetDats> build_synthetic_assets(const Region& region,
-                                                  const SyntheticAssetsOptions& options = {});
+ACLIGHT_API Result<SyntheticAssetDats> build_synthetic_assets(
+    const Region& region, const SyntheticAssetsOptions& options = {});
 
 // Writes DIR/client_portal.dat (textures, sky, objects, the dungeon's Environment and
 // synthetic_sky_region(region)) and DIR/client_cell_1.dat, creating DIR if needed.
-Status write_synthetic_assets(const std::string& dir, const Region& region,
-                              const SyntheticAssetsOptions& options = {});
+ACLIGHT_API Status write_synthetic_assets(const std::string& dir, const Region& region,
+                                          const SyntheticAssetsOptions& options = {});
 
 }  // namespace aclight

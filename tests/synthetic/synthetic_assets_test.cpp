@@ -5,6 +5,7 @@
 #include "aclight/synthetic_assets.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -36,9 +37,10 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
 class SyntheticAssets : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // Written once for the suite (TempDir needs a running test, so the path is made here).
+    // Written once for the suite (TempDir needs a running test, so the path is made here, one
+    // per process: ctest runs each case in its own process, in parallel).
     dir_ = new std::filesystem::path(std::filesystem::path(ACLIGHT_BINARY_DIR) / "test-tmp" /
-                                     "SyntheticAssets.suite");
+                                     ("SyntheticAssets.suite." + std::to_string(::getpid())));
     std::filesystem::remove_all(*dir_);
     ASSERT_TRUE(write_synthetic_assets(dir_->string(), builtin_region()).ok());
     auto p = DatFile::open((*dir_ / "client_portal.dat").string());
