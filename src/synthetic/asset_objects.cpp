@@ -96,10 +96,27 @@ GfxObj house() {
   // Door, 1.2 × 2.2, 2 cm in front of the south wall.
   m.quad(v3(-0.6f, -3.02f, 2.2f), v3(0.6f, -3.02f, 2.2f), v3(0.6f, -3.02f, 0), v3(-0.6f, -3.02f, 0),
          v3(0, -1, 0), 1, 1, door, inside, Facing::kAway);
-  return make_gfxobj(
+  GfxObj g = make_gfxobj(
       kSynthHouseGfxObj,
       {synth_surface(kSynthTexWall), synth_surface(kSynthTexRoof), synth_surface(kSynthTexDoor)},
       m);
+  // Physics: the four walls and two roof slopes (not the gables or the door), untextured, in one
+  // solid leaf, so the house also exercises a GfxObj's physics block.
+  for (std::uint16_t i : {0, 1, 2, 3, 6, 7}) {
+    Polygon p;
+    p.id = static_cast<std::uint16_t>(g.physics_polygons.size());
+    p.stippling = kStipplingNoPosUvs;
+    p.pos_surface = -1;
+    p.vertex_ids = g.polygons[i].vertex_ids;
+    g.physics_polygons.push_back(std::move(p));
+  }
+  BspNode leaf;
+  leaf.tag = kBspLeaf;
+  leaf.solid = 1;
+  leaf.sphere = synthetic::bounding_sphere(g.vertices);
+  for (const Polygon& p : g.physics_polygons) leaf.polygons.push_back(p.id);
+  g.physics_bsp.nodes = {leaf};
+  return g;
 }
 
 GfxObj torch() {

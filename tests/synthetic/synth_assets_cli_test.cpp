@@ -99,7 +99,7 @@ TEST_F(SynthAssetsCli, ShowPrintsEveryRecordWithTheContractKeys) {
           EXPECT_EQ(j["vertices"].size(), g.vertices.size());
           EXPECT_EQ(j["polygons"].size(), g.polygons.size());
           EXPECT_EQ(j["surfaces"].size(), g.surfaces.size());
-          EXPECT_EQ(j["physics_polygons"].size(), 0u);
+          EXPECT_EQ(j["physics_polygons"].size(), g.physics_polygons.size());
           EXPECT_TRUE(j.contains("sort_center"));
           EXPECT_EQ(j["degrade"].is_null(), !g.degrade_id.has_value());
           break;

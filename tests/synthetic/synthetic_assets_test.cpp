@@ -323,6 +323,11 @@ TEST_F(SyntheticAssets, HouseHasWallsRoofAndDoor) {
     EXPECT_LT(pl.n.z * 1.5f + pl.d, 0.0f) << "polygon " << p.id;
   }
   EXPECT_EQ(setup(kSynthHouseSetup).parts, std::vector<std::uint32_t>{kSynthHouseGfxObj});
+  // Physics: walls and roof slopes in one solid leaf.
+  EXPECT_EQ(h.physics_polygons.size(), 6u);
+  ASSERT_EQ(h.physics_bsp.nodes.size(), 1u);
+  EXPECT_EQ(h.physics_bsp.nodes[0].tag, kBspLeaf);
+  EXPECT_EQ(h.physics_bsp.nodes[0].polygons.size(), 6u);
 }
 
 TEST_F(SyntheticAssets, TorchCarriesOnePointLight) {
