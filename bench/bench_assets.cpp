@@ -1,8 +1,9 @@
 // Decoding speed of the geometry asset records (docs/assets.md "Benchmarks"), on synthetic
 // records shaped like typical end-of-retail data: records/s (items_per_second) and MB/s
 // (bytes_per_second) per record type, plus triangulating the GfxObj; and every record of the
-// `synth assets` portal dat decoded, per record type, against a memcpy of the same bytes timed
-// in the same iteration (BM_DecodePortalDat/<type>; `ratio_memcpy` = decode time / copy time).
+// `synth assets` portal and cell dats decoded, per record type, against a memcpy of the same bytes
+// timed in the same iteration (BM_DecodeSyntheticDat/<type>; `ratio_memcpy` = decode time / copy
+// time).
 //
 //   build/release/bench/bench_assets --benchmark_filter=Decode
 #include <benchmark/benchmark.h>
@@ -20,6 +21,7 @@
 #include "aclight/env_cell.hpp"
 #include "aclight/environment.hpp"
 #include "aclight/gfxobj.hpp"
+#include "aclight/landblock.hpp"
 #include "aclight/landblock_info.hpp"
 #include "aclight/load_region.hpp"
 #include "aclight/palette.hpp"
@@ -253,20 +255,24 @@ struct TypeRecords {
   std::size_t total = 0;
 };
 
-// The `synth assets` portal dat, built in memory and read back through DatFile, by type.
+// The `synth assets` portal and cell dats, built in memory and read back through DatFile, by
+// type (the two dats' types do not overlap).
 const std::map<AssetType, TypeRecords>& portal_records() {
   static const std::map<AssetType, TypeRecords> records = [] {
     auto dats = build_synthetic_assets(builtin_region());
     if (!dats) std::abort();
-    auto dat = DatFile::open_memory(std::move(dats->portal), "synthetic portal");
-    if (!dat) std::abort();
     std::map<AssetType, TypeRecords> out;
-    const auto entries = *dat->entries();
-    for (const DatEntry& e : entries) {
-      TypeRecords& t = out[asset_type_of(e.id, DatKind::kPortal)];
-      t.ids.push_back(e.id);
-      t.bytes.push_back(*dat->read(e));
-      t.total += t.bytes.back().size();
+    for (auto* bytes : {&dats->portal, &dats->cell}) {
+      auto dat = DatFile::open_memory(std::move(*bytes), "synthetic dat");
+      if (!dat) std::abort();
+      const DatKind kind = dat_kind_of_data_set(dat->header().data_set);
+      const auto entries = *dat->entries();
+      for (const DatEntry& e : entries) {
+        TypeRecords& t = out[asset_type_of(e.id, kind)];
+        t.ids.push_back(e.id);
+        t.bytes.push_back(*dat->read(e));
+        t.total += t.bytes.back().size();
+      }
     }
     return out;
   }();
@@ -298,6 +304,12 @@ bool decode_one(AssetType type, std::uint32_t id, const std::vector<std::uint8_t
       return decode_environment(b).ok();
     case AssetType::kRegion:
       return decode_region(b).ok();
+    case AssetType::kLandblock:
+      return decode_landblock(b).ok();
+    case AssetType::kLandblockInfo:
+      return decode_landblock_info(b).ok();
+    case AssetType::kEnvCell:
+      return decode_env_cell(b).ok();
     default:
       return false;
   }
@@ -313,7 +325,7 @@ double thread_seconds() {
 // also decoded to RGBA through the synthetic palette) and then copies the same bytes as many
 // times; the phases are timed with the thread's CPU clock as in bench_textures. `reps` makes
 // each phase at least 256 KiB of records, so the clock reads (about a microsecond) do not count.
-void BM_DecodePortalDat(benchmark::State& state, AssetType type, bool pixels) {
+void BM_DecodeSyntheticDat(benchmark::State& state, AssetType type, bool pixels) {
   const TypeRecords& t = portal_records().at(type);
   std::vector<std::uint8_t> src, dst(t.total);
   for (const auto& b : t.bytes) src.insert(src.end(), b.begin(), b.end());
@@ -353,16 +365,20 @@ void BM_DecodePortalDat(benchmark::State& state, AssetType type, bool pixels) {
   state.counters["ratio_memcpy"] = decode_s / copy_s;
 }
 
-BENCHMARK_CAPTURE(BM_DecodePortalDat, gfxobj, AssetType::kGfxObj, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, gfxobj_degrade, AssetType::kGfxObjDegrade, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, setup, AssetType::kSetup, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, palette, AssetType::kPalette, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, surface_texture, AssetType::kSurfaceTexture, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, render_surface, AssetType::kRenderSurface, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, render_surface_pixels, AssetType::kRenderSurface, true);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, surface, AssetType::kSurface, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, environment, AssetType::kEnvironment, false);
-BENCHMARK_CAPTURE(BM_DecodePortalDat, region, AssetType::kRegion, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, gfxobj, AssetType::kGfxObj, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, gfxobj_degrade, AssetType::kGfxObjDegrade, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, setup, AssetType::kSetup, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, palette, AssetType::kPalette, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, surface_texture, AssetType::kSurfaceTexture, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, render_surface, AssetType::kRenderSurface, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, render_surface_pixels, AssetType::kRenderSurface, true);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, surface, AssetType::kSurface, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, environment, AssetType::kEnvironment, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, region, AssetType::kRegion, false);
+// The cell dat's types, through the same loop.
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, landblock, AssetType::kLandblock, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, landblock_info, AssetType::kLandblockInfo, false);
+BENCHMARK_CAPTURE(BM_DecodeSyntheticDat, env_cell, AssetType::kEnvCell, false);
 
 BENCHMARK(BM_DecodeGfxObj);
 BENCHMARK(BM_DecodeGfxObjDegrade);
