@@ -247,5 +247,24 @@ TEST_F(SynthAssetsCli, ContactSheetHoldsEveryTexture) {
   EXPECT_NE(r.err.find("17 textures"), std::string::npos) << r.err;
 }
 
+TEST_F(SynthAssetsCli, CompressedOutputReadsTheSameAndBadDirectoriesFail) {
+  const CliRun z = run(dir_, "synth assets --compress -o " + dir_.file("z"));
+  ASSERT_EQ(z.exit_code, 0) << z.err;
+  auto plain = DatFile::open(portal_);
+  auto packed = DatFile::open(dir_.file("z/client_portal.dat"));
+  ASSERT_TRUE(plain.ok() && packed.ok());
+  const auto entries = *packed->entries();
+  ASSERT_EQ(entries.size(), plain->entries()->size());
+  for (const DatEntry& e : entries) {
+    EXPECT_TRUE(e.compressed());
+    EXPECT_EQ(*packed->read(e), *plain->read(e.id));
+  }
+  // A directory below a plain file cannot be made: exit 1, the path in the message.
+  test::write_bytes(dir_.file("file"), {1, 2, 3});
+  const CliRun bad = run(dir_, "synth assets -o " + dir_.file("file") + "/sub");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find(dir_.file("file") + "/sub"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace aclight
