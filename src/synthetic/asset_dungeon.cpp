@@ -4,6 +4,7 @@
 // portals: room, corridor, room turned 180°. Doorways are 2 wide (y 4 … 6) and 3 high. Portal
 // polygons use the EnvCell's solid black surface, which retail does not draw in cells
 // (skipNoTexture, docs/assets.md "Polygons and triangles"). Each cell holds a torch.
+#include <iterator>
 #include <utility>
 
 #include "aclight/builtin_terrain.hpp"

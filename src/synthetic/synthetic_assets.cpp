@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <system_error>
 
 #include "aclight/builtin_terrain.hpp"
@@ -19,7 +20,7 @@ namespace {
 
 // A quaternion turning by `deg` about +z.
 Quaternion about_z(float deg) {
-  const double h = deg * 3.14159265358979323846 / 360.0;
+  const double h = deg * std::numbers::pi / 360.0;
   return Quaternion{static_cast<float>(std::cos(h)), 0.0f, 0.0f, static_cast<float>(std::sin(h))};
 }
 
