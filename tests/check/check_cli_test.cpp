@@ -1,0 +1,190 @@
+// `aclight check` run as a user would (docs/check.md): exit codes 0 / 1 / 2, the table, the
+// --json contract (types [{type, count, decoded, round_trip, failed, bytes, seconds}], failures
+// [{id, type, offset, message}]), nothing on stderr through a pipe, --type and --fail-fast.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "check/check_fixtures.hpp"
+
+namespace aclight {
+namespace {
+
+using nlohmann::json;
+
+const std::string kCli = std::string(ACLIGHT_BINARY_DIR) + "/tools/aclight/aclight";
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& p) {
+  auto b = test::read_bytes(p);
+  return std::string(b.begin(), b.end());
+}
+
+class CheckCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    good_ = dir_.file("portal.dat");
+    bad_ = dir_.file("portal_bad.dat");
+    cell_bad_ = dir_.file("cell_bad.dat");
+    test::write_bytes(good_, test::build_dat(DatKind::kPortal, test::good_portal_records()));
+    test::write_bytes(bad_, test::corrupt_portal_dat(want_));
+    test::write_bytes(cell_bad_, test::corrupt_cell_dat(cell_want_));
+  }
+
+  // stdout and stderr go to files: neither is a terminal, as through a pipe.
+  CliRun run(const std::string& args) {
+    const std::string out = dir_.file("stdout"), err = dir_.file("stderr");
+    const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
+    CliRun r;
+    if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+
+  test::TempDir dir_;
+  std::string good_, bad_, cell_bad_;
+  std::vector<test::Expected> want_, cell_want_;
+};
+
+// The contract's keys are present with the contract's JSON types.
+void expect_contract(const json& j) {
+  ASSERT_TRUE(j.contains("types") && j["types"].is_array());
+  ASSERT_TRUE(j.contains("failures") && j["failures"].is_array());
+  for (const json& t : j["types"]) {
+    EXPECT_TRUE(t["type"].is_string());
+    for (const char* k : {"count", "decoded", "round_trip", "failed", "bytes"})
+      EXPECT_TRUE(t[k].is_number_unsigned()) << k;
+    EXPECT_TRUE(t["seconds"].is_number());
+  }
+  for (const json& f : j["failures"]) {
+    EXPECT_TRUE(f["id"].is_string());
+    EXPECT_EQ(f["id"].get<std::string>().size(), 10u);  // "0x%08X"
+    EXPECT_TRUE(f["type"].is_string());
+    EXPECT_TRUE(f["offset"].is_number_unsigned());
+    EXPECT_TRUE(f["message"].is_string());
+    EXPECT_FALSE(f["message"].get<std::string>().empty());
+  }
+}
+
+TEST_F(CheckCli, GoodPortalDatExitsZero) {
+  CliRun r = run("check " + good_ + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no progress bar through a pipe
+  const json j = json::parse(r.out);
+  expect_contract(j);
+  EXPECT_TRUE(j["failures"].empty());
+  std::set<std::string> types;
+  for (const json& t : j["types"]) {
+    types.insert(t["type"].get<std::string>());
+    EXPECT_EQ(t["decoded"], t["count"]);
+    EXPECT_EQ(t["failed"], 0);
+  }
+  EXPECT_EQ(types, (std::set<std::string>{"gfxobj", "setup", "palette", "surface_texture",
+                                          "render_surface", "surface", "environment",
+                                          "gfxobj_degrade", "region", "unknown"}));
+  EXPECT_EQ(j["records"], test::good_portal_records().size());
+  EXPECT_EQ(j["kind"], "portal");
+
+  CliRun table = run("check " + good_);
+  EXPECT_EQ(table.exit_code, 0);
+  EXPECT_EQ(table.err, "");
+  EXPECT_NE(table.out.find("type"), std::string::npos);
+  EXPECT_NE(table.out.find("round_trip"), std::string::npos);
+  EXPECT_NE(table.out.find("every record decodes"), std::string::npos);
+  EXPECT_EQ(table.out.find("failures"), std::string::npos);
+}
+
+TEST_F(CheckCli, CorruptPortalDatListsExactlyTheInjectedFailures) {
+  CliRun r = run("check " + bad_ + " --json --jobs 2");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, "");
+  const json j = json::parse(r.out);
+  expect_contract(j);
+  ASSERT_EQ(j["failures"].size(), want_.size());
+  for (std::size_t i = 0; i < want_.size(); ++i) {
+    const json& f = j["failures"][i];
+    EXPECT_EQ(f["id"], format_record_id(want_[i].id));
+    EXPECT_EQ(f["type"], asset_type_name(want_[i].type));
+    EXPECT_EQ(f["offset"], want_[i].offset);
+    EXPECT_EQ(f["stage"], dat_check_stage_name(want_[i].stage));
+    EXPECT_EQ(f["code"], error_code_name(want_[i].code));
+  }
+  // The table is still printed, then the failures.
+  CliRun table = run("check " + bad_);
+  EXPECT_EQ(table.exit_code, 1);
+  EXPECT_NE(table.out.find("gfxobj"), std::string::npos);
+  EXPECT_NE(table.out.find("failures (" + std::to_string(want_.size()) + "):"), std::string::npos);
+  for (const auto& e : want_) EXPECT_NE(table.out.find(format_record_id(e.id)), std::string::npos);
+}
+
+TEST_F(CheckCli, CorruptCellDat) {
+  CliRun r = run("check " + cell_bad_ + " --json");
+  EXPECT_EQ(r.exit_code, 1);
+  const json j = json::parse(r.out);
+  expect_contract(j);
+  ASSERT_EQ(j["failures"].size(), cell_want_.size());
+  for (std::size_t i = 0; i < cell_want_.size(); ++i) {
+    EXPECT_EQ(j["failures"][i]["id"], format_record_id(cell_want_[i].id));
+    EXPECT_EQ(j["failures"][i]["offset"], cell_want_[i].offset);
+  }
+}
+
+TEST_F(CheckCli, SynthWorld) {
+  const std::string world = dir_.file("world.dat");
+  ASSERT_EQ(run("synth world --blocks 4 -o " + world).exit_code, 0);
+  CliRun r = run("check " + world + " --json");
+  EXPECT_EQ(r.exit_code, 0);
+  const json j = json::parse(r.out);
+  expect_contract(j);
+  ASSERT_EQ(j["types"].size(), 1u);
+  EXPECT_EQ(j["types"][0]["type"], "landblock");
+  EXPECT_EQ(j["types"][0]["count"], 16);
+  EXPECT_EQ(j["types"][0]["round_trip"], 16);
+  EXPECT_EQ(j["types"][0]["bytes"], 16 * 252);
+}
+
+TEST_F(CheckCli, TypeAndFailFast) {
+  CliRun r = run("check " + bad_ + " --json --type setup");
+  EXPECT_EQ(r.exit_code, 1);
+  json j = json::parse(r.out);
+  ASSERT_EQ(j["types"].size(), 1u);
+  EXPECT_EQ(j["types"][0]["type"], "setup");
+  EXPECT_EQ(j["types"][0]["count"], 2);
+  ASSERT_EQ(j["failures"].size(), 1u);
+  EXPECT_EQ(j["failures"][0]["id"], "0x02000002");
+
+  r = run("check " + bad_ + " --json --type environment");
+  EXPECT_EQ(r.exit_code, 0);
+
+  r = run("check " + bad_ + " --json --fail-fast --jobs 1");
+  EXPECT_EQ(r.exit_code, 1);
+  j = json::parse(r.out);
+  ASSERT_EQ(j["failures"].size(), 1u);
+  EXPECT_EQ(j["failures"][0]["id"], "0x01000002");
+  EXPECT_EQ(j["stopped_early"], true);
+}
+
+TEST_F(CheckCli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("check").exit_code, 2);
+  EXPECT_EQ(run("check " + good_ + " --type nonsense").exit_code, 2);
+  EXPECT_EQ(run("check " + good_ + " --jobs 0").exit_code, 2);
+  EXPECT_EQ(run("check " + good_ + " --jobs many").exit_code, 2);
+  EXPECT_EQ(run("check " + good_ + " --bogus").exit_code, 2);
+  // A file that is not there is not a usage error.
+  CliRun missing = run("check " + dir_.file("absent.dat"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("absent.dat"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace aclight
