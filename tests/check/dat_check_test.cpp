@@ -184,11 +184,13 @@ TEST(DatCheck, FailFastStopsAtTheFirstFailure) {
   EXPECT_EQ(r.failures[0].id, 0x01000002u);
   EXPECT_TRUE(r.stopped_early);
   EXPECT_LT(r.checked, r.records);
-  // Two threads: stops early too, with at least one failure and at most one per thread.
+  // Two threads: a record in flight on the other thread may fail too, but each thread stops at
+  // its own first failure, so there are at most two.
   o.jobs = 2;
   const DatCheckReport r2 = check_bytes(bytes, o);
   EXPECT_GE(r2.failures.size(), 1u);
   EXPECT_LE(r2.failures.size(), 2u);
+  EXPECT_TRUE(r2.stopped_early);
 }
 
 TEST(DatCheck, TypeFilterChecksOnlyThatType) {
