@@ -174,6 +174,51 @@ TEST_F(CheckCli, TypeAndFailFast) {
   EXPECT_EQ(j["stopped_early"], true);
 }
 
+TEST_F(CheckCli, ProgressBarOnlyOnATerminal) {
+  // script(1) runs the command on a pseudo-terminal: stderr is a terminal there.
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  const std::string log = dir_.file("tty.log");
+  const int st = std::system(
+      ("script -qec '" + kCli + " check " + good_ + "' " + log + " >/dev/null 2>&1 </dev/null")
+          .c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 0);
+  const std::string tty = slurp(log);
+  EXPECT_NE(tty.find("check ["), std::string::npos) << tty;
+  EXPECT_NE(tty.find("records/s  ETA"), std::string::npos);
+  EXPECT_NE(tty.find("\x1b[K"), std::string::npos);  // the bar is erased before the table
+  EXPECT_NE(tty.find("every record decodes"), std::string::npos);
+  // Not a terminal: no bar (the other tests check stderr is empty).
+  CliRun piped = run("check " + good_);
+  EXPECT_EQ(piped.err.find("check ["), std::string::npos);
+}
+
+TEST_F(CheckCli, HighresSuppliesRenderSurfaces) {
+  auto records = test::good_portal_records();
+  records.push_back({0x05000003, test::surface_texture(0x05000003, {0x06000010})});
+  records.push_back({0x08000010, test::textured_surface(0x05000003)});
+  const std::string portal = dir_.file("portal_needs_highres.dat");
+  const std::string highres = dir_.file("highres.dat");
+  test::write_bytes(portal, test::build_dat(DatKind::kPortal, records));
+  test::write_bytes(
+      highres, test::build_dat(DatKind::kPortal,
+                               {{0x06000010, encode_render_surface(test::test_render_surface(
+                                                 0x06000010, PixelFormat::kR5G6B5, 2, 2, 8))}}));
+  CliRun without = run("check " + portal + " --json");
+  EXPECT_EQ(without.exit_code, 0);  // a missing reference is not a failure
+  json j = json::parse(without.out);
+  ASSERT_EQ(j["missing"].size(), 1u);
+  EXPECT_EQ(j["missing"][0]["id"], "0x08000010");
+  EXPECT_EQ(j["missing"][0]["reference"], "0x06000010");
+  EXPECT_EQ(j["missing"][0]["offset"], 4);
+  CliRun table = run("check " + portal);
+  EXPECT_NE(table.out.find("--highres"), std::string::npos);  // the CLI says how to resolve it
+  CliRun with = run("check " + portal + " --json --highres " + highres);
+  EXPECT_EQ(with.exit_code, 0);
+  EXPECT_TRUE(json::parse(with.out)["missing"].empty());
+  EXPECT_EQ(run("check " + portal + " --highres " + dir_.file("absent.dat")).exit_code, 1);
+}
+
 TEST_F(CheckCli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("check").exit_code, 2);
   EXPECT_EQ(run("check " + good_ + " --type nonsense").exit_code, 2);
