@@ -244,6 +244,34 @@ TEST(DatCheck, MissingReferencesAreListedButNotFailures) {
   EXPECT_EQ(find_type(r, AssetType::kRenderSurface)->missing, 1u);
 }
 
+TEST(DatCheck, BrokenReferencedRecordFailsTheRecordsThatNeedIt) {
+  auto records = test::good_portal_records();
+  // Palette 0x04000005 holds 3 bytes (its id needs 4); the P8 texture 0x06000007 names it at
+  // byte 24 + 8 = 32. SurfaceTexture 0x05000005 is truncated the same way, and Surface 0x08000005
+  // names it at byte 4.
+  records.push_back({0x04000005, {0x05, 0x00, 0x00}});
+  records.push_back({0x06000007, encode_render_surface(test::test_render_surface(
+                                     0x06000007, PixelFormat::kP8, 4, 2, 8, 0x04000005))});
+  records.push_back({0x05000005, {0x05, 0x00, 0x00}});
+  records.push_back({0x08000005, test::textured_surface(0x05000005)});
+  const DatCheckReport r = check_bytes(test::build_dat(DatKind::kPortal, records));
+  ASSERT_EQ(r.failures.size(), 4u);
+  EXPECT_EQ(r.failures[0].id, 0x04000005u);
+  EXPECT_EQ(r.failures[0].stage, DatCheckStage::kDecode);
+  EXPECT_EQ(r.failures[1].id, 0x05000005u);
+  EXPECT_EQ(r.failures[1].stage, DatCheckStage::kDecode);
+  EXPECT_EQ(r.failures[2].id, 0x06000007u);
+  EXPECT_EQ(r.failures[2].stage, DatCheckStage::kPixels);
+  EXPECT_EQ(r.failures[2].offset, 32u);
+  EXPECT_EQ(r.failures[2].code, ErrorCode::kTruncated);
+  EXPECT_NE(r.failures[2].message.find("0x04000005"), std::string::npos);
+  EXPECT_EQ(r.failures[3].id, 0x08000005u);
+  EXPECT_EQ(r.failures[3].stage, DatCheckStage::kTexture);
+  EXPECT_EQ(r.failures[3].offset, 4u);
+  EXPECT_NE(r.failures[3].message.find("0x05000005"), std::string::npos);
+  EXPECT_TRUE(r.missing.empty());
+}
+
 TEST(DatCheck, HighresDatSuppliesMissingRenderSurfaces) {
   auto records = test::good_portal_records();
   // 0x05000003's only level, 0x06000010, lives in the high-res dat.
