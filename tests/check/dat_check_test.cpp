@@ -70,7 +70,9 @@ void expect_all_good(const DatCheckReport& r, const std::vector<Record>& records
     if (r.types[i].type == AssetType::kUnknown) continue;
     EXPECT_LT(static_cast<int>(r.types[i - 1].type), static_cast<int>(r.types[i].type));
   }
-  if (counts.count(AssetType::kUnknown)) EXPECT_EQ(r.types.back().type, AssetType::kUnknown);
+  if (counts.count(AssetType::kUnknown)) {
+    EXPECT_EQ(r.types.back().type, AssetType::kUnknown);
+  }
 }
 
 void expect_failures(const DatCheckReport& r, const std::vector<Expected>& want) {
