@@ -96,7 +96,8 @@ void print_json(const std::string& path, const aclight::DatCheckReport& r) {
                      {"bytes", t.bytes},
                      {"seconds", t.seconds}});
   }
-  const nlohmann::json j = {{"dat", path},
+  const nlohmann::json j = {{"aclight", ACLIGHT_VERSION_STRING},
+                            {"dat", path},
                             {"kind", kind_name(r.kind)},
                             {"records", r.records},
                             {"checked", r.checked},
@@ -124,7 +125,8 @@ void print_issues(const char* title, const std::vector<aclight::DatCheckIssue>& 
 }
 
 void print_table(const std::string& path, const aclight::DatCheckReport& r, bool highres) {
-  std::printf("%s: %s dat, %zu records\n\n", path.c_str(), kind_name(r.kind), r.records);
+  std::printf("%s: %s dat, %zu records (aclight %s)\n\n", path.c_str(), kind_name(r.kind),
+              r.records, ACLIGHT_VERSION_STRING);
   std::printf("%-16s %9s %9s %10s %7s %8s %13s %9s\n", "type", "count", "decoded", "round_trip",
               "failed", "missing", "bytes", "seconds");
   aclight::DatCheckTypeStats sum;
