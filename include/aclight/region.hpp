@@ -1,6 +1,7 @@
-// The Region record (portal dat 0x13000000) up to and including SkyDesc, exactly the fields of
-// spec ac-formats.md §3 (and retail-behaviour.md §1.2, §2.1). Bytes after SkyDesc are kept as an
-// opaque tail so encode(decode(x)) == x byte for byte.
+// The Region record (portal dat 0x13000000): the header, LandDefs, GameTime, SkyDesc, SoundDesc,
+// SceneDesc and TerrainDesc as fields (docs/dat.md, docs/terrain-texture.md "Region parts"). The
+// bytes after TerrainDesc (RegionMisc) are kept as an opaque tail so encode(decode(x)) == x byte
+// for byte.
 #pragma once
 
 #include <array>
@@ -10,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "aclight/region_sound_scene.hpp"
 #include "aclight/result.hpp"
+#include "aclight/terrain_desc.hpp"
 #include "aclight/types.hpp"
 
 namespace aclight {
@@ -122,11 +125,21 @@ struct Region {
   GameTime game_time;
   std::uint32_t parts_mask = kRegionPartSky;
   std::optional<SkyDesc> sky;      // present when parts_mask & 0x10
-  std::vector<std::uint8_t> tail;  // the record bytes after SkyDesc, opaque
+  std::optional<SoundDesc> sound;  // present when parts_mask & 0x01
+  std::optional<SceneDesc> scene;  // present when parts_mask & 0x02
+  // Always in a retail record; absent only when the record ends right after the parts before it
+  // (hand-made and older aclight records that stop after SkyDesc).
+  std::optional<TerrainDesc> terrain;
+  // The record bytes after the decoded parts (RegionMisc when parts_mask & 0x200), opaque. A
+  // Region whose sound/scene/terrain are absent while the mask or the bytes say they exist holds
+  // them undecoded here (the older "bytes after SkyDesc" form); decode(encode(r)) decodes them.
+  std::vector<std::uint8_t> tail;
   friend bool operator==(const Region&, const Region&) = default;
 };
 
-// Decodes a Region record (the inflated record bytes). Errors name the byte offset.
+// Decodes a Region record (the inflated record bytes). After SkyDesc it reads SoundDesc and
+// SceneDesc when their bits are set, then TerrainDesc when any bytes remain (CRegionDesc::UnPack).
+// Errors name the field and the byte offset.
 Result<Region> decode_region(std::span<const std::uint8_t> bytes);
 // Encodes a Region record; encode_region(decode_region(x)) == x byte for byte.
 std::vector<std::uint8_t> encode_region(const Region& region);

@@ -248,6 +248,121 @@ Status read_sky(const json& js, const std::string& path, SkyDesc& sky) {
   });
 }
 
+Status read_sound(const json& js, const std::string& path, SoundDesc& sound) {
+  ACLIGHT_TRY(expect_object(js, path));
+  return each(js, path, "stb_desc", [&](const json& jd, const std::string& p) -> Status {
+    ACLIGHT_TRY(expect_object(jd, p));
+    AmbientSTBDesc& d = sound.stb_desc.emplace_back();
+    ACLIGHT_TRY(opt(jd, p, "stb_id", d.stb_id, read_u32));
+    return each(jd, p, "ambient_sounds", [&](const json& ja, const std::string& q) -> Status {
+      ACLIGHT_TRY(expect_object(ja, q));
+      AmbientSoundDesc& a = d.ambient_sounds.emplace_back();
+      ACLIGHT_TRY(opt(ja, q, "stype", a.stype, read_u32));
+      ACLIGHT_TRY(opt(ja, q, "volume", a.volume, read_f32));
+      ACLIGHT_TRY(opt(ja, q, "base_chance", a.base_chance, read_f32));
+      ACLIGHT_TRY(opt(ja, q, "min_rate", a.min_rate, read_f32));
+      return opt(ja, q, "max_rate", a.max_rate, read_f32);
+    });
+  });
+}
+
+Status read_u32_list(const json& obj, const std::string& path, const char* key,
+                     std::vector<std::uint32_t>& out) {
+  return each(obj, path, key, [&](const json& v, const std::string& q) -> Status {
+    ACLIGHT_TRY_ASSIGN(out.emplace_back(), read_u32(v, q));
+    return {};
+  });
+}
+
+Status read_scene(const json& js, const std::string& path, SceneDesc& scene) {
+  ACLIGHT_TRY(expect_object(js, path));
+  return each(js, path, "scene_types", [&](const json& jt, const std::string& p) -> Status {
+    ACLIGHT_TRY(expect_object(jt, p));
+    SceneType& t = scene.scene_types.emplace_back();
+    ACLIGHT_TRY(opt(jt, p, "stb_index", t.stb_index, read_u32));
+    return read_u32_list(jt, p, "scenes", t.scenes);
+  });
+}
+
+Status read_alpha_maps(const json& jm, const std::string& path, const char* key,
+                       std::vector<TerrainAlphaMap>& out) {
+  return each(jm, path, key, [&](const json& ja, const std::string& q) -> Status {
+    ACLIGHT_TRY(expect_object(ja, q));
+    TerrainAlphaMap& a = out.emplace_back();
+    ACLIGHT_TRY(opt(ja, q, "tcode", a.tcode, read_u32));
+    return opt(ja, q, "texture_id", a.texture_id, read_u32);
+  });
+}
+
+Status read_terrain_tex(const json& jd, const std::string& q, TMTerrainDesc& d) {
+  ACLIGHT_TRY(expect_object(jd, q));
+  TerrainTex& x = d.tex;
+  ACLIGHT_TRY(opt(jd, q, "terrain_type", d.terrain_type, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "tex_gid", x.tex_gid, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "tex_tiling", x.tex_tiling, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "max_vert_bright", x.max_vert_bright, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "min_vert_bright", x.min_vert_bright, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "max_vert_saturate", x.max_vert_saturate, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "min_vert_saturate", x.min_vert_saturate, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "max_vert_hue", x.max_vert_hue, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "min_vert_hue", x.min_vert_hue, read_u32));
+  ACLIGHT_TRY(opt(jd, q, "detail_tex_tiling", x.detail_tex_tiling, read_u32));
+  return opt(jd, q, "detail_tex_gid", x.detail_tex_gid, read_u32);
+}
+
+Status read_tex_merge(const json& jm, const std::string& p, TexMerge& m) {
+  ACLIGHT_TRY(expect_object(jm, p));
+  ACLIGHT_TRY(opt(jm, p, "base_tex_size", m.base_tex_size, read_u32));
+  ACLIGHT_TRY(read_alpha_maps(jm, p, "corner_terrain_maps", m.corner_terrain_maps));
+  ACLIGHT_TRY(read_alpha_maps(jm, p, "side_terrain_maps", m.side_terrain_maps));
+  ACLIGHT_TRY(each(jm, p, "road_maps", [&](const json& ja, const std::string& q) -> Status {
+    ACLIGHT_TRY(expect_object(ja, q));
+    RoadAlphaMap& a = m.road_maps.emplace_back();
+    ACLIGHT_TRY(opt(ja, q, "rcode", a.rcode, read_u32));
+    return opt(ja, q, "texture_id", a.texture_id, read_u32);
+  }));
+  return each(jm, p, "terrain_desc", [&](const json& jd, const std::string& q) {
+    return read_terrain_tex(jd, q, m.terrain_desc.emplace_back());
+  });
+}
+
+// DESIGN.md "Terrain textures (contract)".
+Status read_terrain(const json& jt, const std::string& path, TerrainDesc& t) {
+  ACLIGHT_TRY(expect_object(jt, path));
+  ACLIGHT_TRY(each(jt, path, "terrain_types", [&](const json& jy, const std::string& q) -> Status {
+    ACLIGHT_TRY(expect_object(jy, q));
+    TerrainType& tt = t.terrain_types.emplace_back();
+    ACLIGHT_TRY(opt(jy, q, "name", tt.name, read_string));
+    ACLIGHT_TRY(opt(jy, q, "color", tt.color, read_u32));
+    return read_u32_list(jy, q, "scene_types", tt.scene_types);
+  }));
+  if (const json* jl = member(jt, "land_surf")) {
+    const std::string lp = join(path, "land_surf");
+    ACLIGHT_TRY(expect_object(*jl, lp));
+    ACLIGHT_TRY(opt(*jl, lp, "selector", t.land_surf.selector, read_u32));
+    // The binary decoder's rule: only TexMerge (selector 0) is supported.
+    if (t.land_surf.selector != 0) {
+      return fail(ErrorCode::kUnsupported, join(lp, "selector"),
+                  std::to_string(t.land_surf.selector) +
+                      ": a PalShift land surface (only TexMerge, selector 0, is supported)");
+    }
+    if (const json* jm = member(*jl, "tex_merge")) {
+      ACLIGHT_TRY(read_tex_merge(*jm, join(lp, "tex_merge"), t.land_surf.tex_merge));
+    }
+  }
+  return {};
+}
+
+// A part the mask announces must not be missing its object the other way round: an object whose
+// bit is clear would be dropped by the encoder.
+Status part_needs_bit(const json* v, std::uint32_t mask, std::uint32_t bit, const char* key) {
+  if (v != nullptr && (mask & bit) == 0) {
+    return fail(ErrorCode::kBadValue, "parts_mask",
+                "lacks the bit " + detail::format_hex32(bit) + " but \"" + key + "\" is present");
+  }
+  return {};
+}
+
 Status read_land_defs(const json& jl, LandDefs& l) {
   const std::string p = "land_defs";
   ACLIGHT_TRY(expect_object(jl, p));
@@ -329,12 +444,30 @@ Result<Region> read_region(const json& js) {
     region.parts_mask = jsky ? kRegionPartSky : 0u;
   }
   if (jsky) ACLIGHT_TRY(read_sky(*jsky, "sky", region.sky.emplace()));
+  const json* jsound = member(js, "sound");
+  if (jsound && jsound->is_null()) jsound = nullptr;
+  const json* jscene = member(js, "scene");
+  if (jscene && jscene->is_null()) jscene = nullptr;
+  ACLIGHT_TRY(part_needs_bit(jsound, region.parts_mask, kRegionPartSound, "sound"));
+  ACLIGHT_TRY(part_needs_bit(jscene, region.parts_mask, kRegionPartScene, "scene"));
+  if (jsound) ACLIGHT_TRY(read_sound(*jsound, "sound", region.sound.emplace()));
+  if (jscene) ACLIGHT_TRY(read_scene(*jscene, "scene", region.scene.emplace()));
+  if (const json* jt = member(js, "terrain"); jt && !jt->is_null()) {
+    ACLIGHT_TRY(read_terrain(*jt, "terrain", region.terrain.emplace()));
+  }
 
   if (const json* t = member(js, "tail")) {
     if (!t->is_string()) return fail(ErrorCode::kParse, "tail", "expected a base64 string");
     auto bytes = base64_decode(t->get_ref<const std::string&>());
     if (!bytes) return fail(ErrorCode::kParse, "tail", bytes.error().message);
     region.tail = std::move(bytes).value();
+  }
+  // The older form: no "terrain", and a tail holding the undecoded bytes after SkyDesc (a
+  // Dereth export from before the terrain parts were fields). When those bytes decode as the
+  // parts the mask announces, they become fields; any other tail stays opaque as written.
+  if (!region.terrain && !region.tail.empty()) {
+    auto decoded = decode_region(encode_region(region));
+    if (decoded) return std::move(decoded).value();
   }
   return region;
 }

@@ -247,6 +247,118 @@ void write_sky(JsonOut& o, const SkyDesc& sky) {
   o.end_object();
 }
 
+void write_sound(JsonOut& o, const SoundDesc& sound) {
+  o.begin_object();
+  o.key("stb_desc");
+  o.begin_array(false);
+  for (const auto& sd : sound.stb_desc) {
+    o.begin_object();
+    u(o, "stb_id", sd.stb_id);
+    o.key("ambient_sounds");
+    o.begin_array(false);
+    for (const auto& a : sd.ambient_sounds) {
+      o.begin_object();
+      u(o, "stype", a.stype);
+      f(o, "volume", a.volume);
+      f(o, "base_chance", a.base_chance);
+      f(o, "min_rate", a.min_rate);
+      f(o, "max_rate", a.max_rate);
+      o.end_object();
+    }
+    o.end_array();
+    o.end_object();
+  }
+  o.end_array();
+  o.end_object();
+}
+
+void write_scene(JsonOut& o, const SceneDesc& scene) {
+  o.begin_object();
+  o.key("scene_types");
+  o.begin_array(false);
+  for (const auto& t : scene.scene_types) {
+    o.begin_object();
+    u(o, "stb_index", t.stb_index);
+    o.key("scenes");
+    o.begin_array(true);
+    for (std::uint32_t id : t.scenes) o.raw(std::to_string(id));
+    o.end_array();
+    o.end_object();
+  }
+  o.end_array();
+  o.end_object();
+}
+
+void write_alpha_maps(JsonOut& o, const char* k, const std::vector<TerrainAlphaMap>& maps) {
+  o.key(k);
+  o.begin_array(false);
+  for (const auto& m : maps) {
+    o.begin_object();
+    u(o, "tcode", m.tcode);
+    u(o, "texture_id", m.texture_id);
+    o.end_object();
+  }
+  o.end_array();
+}
+
+// DESIGN.md "Terrain textures (contract)": the names of docs/terrain-texture.md "Region parts".
+void write_terrain(JsonOut& o, const TerrainDesc& t) {
+  o.begin_object();
+  o.key("terrain_types");
+  o.begin_array(false);
+  for (const auto& tt : t.terrain_types) {
+    o.begin_object();
+    s(o, "name", tt.name);
+    c(o, "color", tt.color);
+    o.key("scene_types");
+    o.begin_array(true);
+    for (std::uint32_t i : tt.scene_types) o.raw(std::to_string(i));
+    o.end_array();
+    o.end_object();
+  }
+  o.end_array();
+  o.key("land_surf");
+  o.begin_object();
+  u(o, "selector", t.land_surf.selector);
+  const TexMerge& m = t.land_surf.tex_merge;
+  o.key("tex_merge");
+  o.begin_object();
+  u(o, "base_tex_size", m.base_tex_size);
+  write_alpha_maps(o, "corner_terrain_maps", m.corner_terrain_maps);
+  write_alpha_maps(o, "side_terrain_maps", m.side_terrain_maps);
+  o.key("road_maps");
+  o.begin_array(false);
+  for (const auto& r : m.road_maps) {
+    o.begin_object();
+    u(o, "rcode", r.rcode);
+    u(o, "texture_id", r.texture_id);
+    o.end_object();
+  }
+  o.end_array();
+  o.key("terrain_desc");
+  o.begin_array(false);
+  for (const auto& dsc : m.terrain_desc) {
+    const TerrainTex& x = dsc.tex;
+    o.begin_object();
+    u(o, "terrain_type", dsc.terrain_type);
+    u(o, "tex_gid", x.tex_gid);
+    u(o, "tex_tiling", x.tex_tiling);
+    u(o, "max_vert_bright", x.max_vert_bright);
+    u(o, "min_vert_bright", x.min_vert_bright);
+    u(o, "max_vert_saturate", x.max_vert_saturate);
+    u(o, "min_vert_saturate", x.min_vert_saturate);
+    u(o, "max_vert_hue", x.max_vert_hue);
+    u(o, "min_vert_hue", x.min_vert_hue);
+    u(o, "detail_tex_tiling", x.detail_tex_tiling);
+    u(o, "detail_tex_gid", x.detail_tex_gid);
+    o.end_object();
+  }
+  o.end_array();
+  o.end_object();
+  o.end_object();
+  o.end_object();
+}
+
 }  // namespace
 
 std::string region_to_json(const Region& region, int indent) {
@@ -311,6 +423,18 @@ std::string region_to_json(const Region& region, int indent) {
   if (region.parts_mask & kRegionPartSky) {
     o.key("sky");
     write_sky(o, region.sky ? *region.sky : SkyDesc{});
+  }
+  if (region.sound) {
+    o.key("sound");
+    write_sound(o, *region.sound);
+  }
+  if (region.scene) {
+    o.key("scene");
+    write_scene(o, *region.scene);
+  }
+  if (region.terrain) {
+    o.key("terrain");
+    write_terrain(o, *region.terrain);
   }
   o.key("tail");
   o.raw_string(base64_encode(region.tail));

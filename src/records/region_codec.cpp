@@ -1,11 +1,13 @@
-// Region record 0x13000000 decode/encode (spec ac-formats §3, retail-behaviour §1.2 and §2.1).
-// Everything up to and including SkyDesc is decoded into fields; the rest of the record (sound,
-// scene, terrain descriptions, RegionMisc) is kept as an opaque tail so that
-// encode_region(decode_region(x)) == x for every record whose alignment padding is zero.
+// Region record 0x13000000 decode/encode (spec ac-formats §3, retail-behaviour §1.2 and §2.1;
+// CRegionDesc::UnPack). Everything up to and including TerrainDesc is decoded into fields (the
+// parts after SkyDesc: records/region_parts_codec.cpp); the rest of the record (RegionMisc) is
+// kept as an opaque tail so that encode_region(decode_region(x)) == x for every record whose
+// alignment padding is zero.
 #include <cstdio>
 
 #include "aclight/region.hpp"
 #include "common/bytes.hpp"
+#include "records/region_parts.hpp"
 
 namespace aclight {
 
@@ -168,6 +170,20 @@ Result<Region> decode_region(std::span<const std::uint8_t> bytes) {
     decode_sky(r, *region.sky);
     if (r.failed()) return r.error();
   }
+  if (region.parts_mask & kRegionPartSound) {
+    records_detail::decode_sound_desc(r, region.sound.emplace());
+    if (r.failed()) return r.error();
+  }
+  if (region.parts_mask & kRegionPartScene) {
+    records_detail::decode_scene_desc(r, region.scene.emplace());
+    if (r.failed()) return r.error();
+  }
+  // CRegionDesc::UnPack reads TerrainDesc unconditionally; a record that ends before it (an
+  // aclight record that stops after SkyDesc) has none.
+  if (r.remaining() > 0) {
+    records_detail::decode_terrain_desc(r, region.terrain.emplace());
+    if (r.failed()) return r.error();
+  }
   auto rest = r.rest();
   region.tail.assign(rest.begin(), rest.end());
   return region;
@@ -258,6 +274,24 @@ std::vector<std::uint8_t> encode_region(const Region& region) {
       }
     }
   }
+  // With a TerrainDesc present, a sound or scene the mask announces but the struct lacks is
+  // written empty so the record stays decodable; without one, the tail may hold them undecoded.
+  const bool terrain = region.terrain.has_value();
+  if (region.parts_mask & kRegionPartSound) {
+    if (region.sound) {
+      records_detail::encode_sound_desc(w, *region.sound);
+    } else if (terrain) {
+      records_detail::encode_sound_desc(w, SoundDesc{});
+    }
+  }
+  if (region.parts_mask & kRegionPartScene) {
+    if (region.scene) {
+      records_detail::encode_scene_desc(w, *region.scene);
+    } else if (terrain) {
+      records_detail::encode_scene_desc(w, SceneDesc{});
+    }
+  }
+  if (terrain) records_detail::encode_terrain_desc(w, *region.terrain);
   w.raw(region.tail);
   return std::move(w.bytes());
 }

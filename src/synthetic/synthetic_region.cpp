@@ -1,6 +1,7 @@
 // A synthetic Dereth-like region (see aclight/synthetic.hpp). The calendar names are those the
 // spec lists for Dereth (ac-formats §3.3); the sky values are made up but plausible.
 #include <cmath>
+#include <string>
 
 #include "aclight/synthetic.hpp"
 
@@ -124,8 +125,59 @@ Region synthetic_region(int day_groups, std::uint32_t seed) {
       dg.sky_times.push_back(std::move(k));
     }
   }
-  // An opaque tail standing in for Sound/Scene/Terrain descriptions and RegionMisc.
-  for (int i = 0; i < 40; ++i) r.tail.push_back(static_cast<std::uint8_t>(rng.next()));
+  // SoundDesc, SceneDesc and a TexMerge TerrainDesc shaped like Dereth's (ac-formats §3.11,
+  // docs/terrain-texture.md "Region parts"), with made-up ids.
+  r.parts_mask |= kRegionPartSound | kRegionPartScene;
+  SoundDesc& sound = r.sound.emplace();
+  const std::uint32_t nstb = 1 + rng.below(3);
+  for (std::uint32_t i = 0; i < nstb; ++i) {
+    AmbientSTBDesc& d = sound.stb_desc.emplace_back();
+    d.stb_id = 0x20000000u + rng.below(256);
+    const std::uint32_t nsounds = rng.below(3);
+    for (std::uint32_t k = 0; k < nsounds; ++k) {
+      d.ambient_sounds.push_back(AmbientSoundDesc{
+          rng.below(64), rng.uniform(0.0f, 1.0f), k == 0 ? 0.0f : rng.uniform(0.0f, 0.5f),
+          rng.uniform(1.0f, 5.0f), rng.uniform(5.0f, 20.0f)});
+    }
+  }
+  SceneDesc& scene = r.scene.emplace();
+  const std::uint32_t nscene = 2 + rng.below(3);
+  for (std::uint32_t i = 0; i < nscene; ++i) {
+    SceneType& t = scene.scene_types.emplace_back();
+    t.stb_index = rng.below(2) ? rng.below(nstb) : 0xFFFFFFFFu;
+    const std::uint32_t n = 1 + rng.below(3);
+    for (std::uint32_t k = 0; k < n; ++k) t.scenes.push_back(0x12000000u + rng.below(4096));
+  }
+  TerrainDesc& terrain = r.terrain.emplace();
+  for (std::uint32_t type = 0; type < 32; ++type) {
+    TerrainType& tt = terrain.terrain_types.emplace_back();
+    tt.name = "Type" + std::to_string(type);
+    tt.color = argb(0xFF, rng.below(256), rng.below(256), rng.below(256));
+    const std::uint32_t n = rng.below(3);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      tt.scene_types.push_back(rng.below(4) ? rng.below(nscene) : 0xFFFFFFFFu);
+    }
+  }
+  TexMerge& m = terrain.land_surf.tex_merge;
+  m.base_tex_size = 1024;
+  for (std::uint32_t i = 0; i < 4; ++i) m.corner_terrain_maps.push_back({8, 0x05F00100u + i});
+  m.side_terrain_maps.push_back({9, 0x05F00110u});
+  m.road_maps = {{9, 0x05F00120u}, {10, 0x05F00121u}, {8, 0x05F00122u}};
+  for (std::uint32_t type = 0; type <= kRoadTerrainType; ++type) {
+    TMTerrainDesc& d = m.terrain_desc.emplace_back();
+    d.terrain_type = type;
+    d.tex.tex_gid = 0x05F00000u + type;
+    d.tex.tex_tiling = 2;
+    d.tex.max_vert_bright = rng.below(256);
+    d.tex.min_vert_bright = rng.below(256);
+    d.tex.detail_tex_tiling = 4;
+    d.tex.detail_tex_gid = type < 2 ? 0x05F00200u + type : kInvalidDataId;
+  }
+  // RegionMisc (parts_mask 0x200, 6 x u32), left opaque: the end-of-retail values of ac-formats
+  // §3.4.
+  for (std::uint32_t v : {1u, 0x0600127Du, 0x06000261u, 4u, 0x01000FDEu, 0x01001612u}) {
+    for (int b = 0; b < 4; ++b) r.tail.push_back(static_cast<std::uint8_t>(v >> (8 * b)));
+  }
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "aclight/json.hpp"
@@ -112,6 +113,89 @@ TEST(RegionJson, BinaryJsonBinaryIsExact) {
   auto from_json = region_from_json(text);
   ASSERT_TRUE(from_json.ok()) << from_json.error().message;
   EXPECT_EQ(encode_region(*from_json), bin);
+}
+
+Error error_of_json(const nlohmann::json& js) {
+  auto r = region_from_json(js.dump());
+  EXPECT_FALSE(r.ok());
+  return r.ok() ? Error{ErrorCode::kIo, ""} : r.error();
+}
+
+// DESIGN.md "Terrain textures (contract)": the key names of the terrain part, exactly.
+std::vector<std::string> keys_of(const nlohmann::json& o) {
+  std::vector<std::string> k;
+  for (auto it = o.begin(); it != o.end(); ++it) k.push_back(it.key());
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+TEST(RegionJson, TerrainKeysFollowTheContract) {
+  const Region region = synthetic_region(1, 3u);
+  ASSERT_TRUE(region.terrain);
+  auto js = nlohmann::json::parse(region_to_json(region));
+  const auto& t = js.at("terrain");
+  using V = std::vector<std::string>;
+  EXPECT_EQ(keys_of(t), (V{"land_surf", "terrain_types"}));
+  EXPECT_EQ(keys_of(t["terrain_types"][0]), (V{"color", "name", "scene_types"}));
+  EXPECT_EQ(keys_of(t["land_surf"]), (V{"selector", "tex_merge"}));
+  const auto& m = t["land_surf"]["tex_merge"];
+  EXPECT_EQ(keys_of(m), (V{"base_tex_size", "corner_terrain_maps", "road_maps", "side_terrain_maps",
+                           "terrain_desc"}));
+  EXPECT_EQ(keys_of(m["corner_terrain_maps"][0]), (V{"tcode", "texture_id"}));
+  EXPECT_EQ(keys_of(m["side_terrain_maps"][0]), (V{"tcode", "texture_id"}));
+  EXPECT_EQ(keys_of(m["road_maps"][0]), (V{"rcode", "texture_id"}));
+  EXPECT_EQ(keys_of(m["terrain_desc"][0]),
+            (V{"detail_tex_gid", "detail_tex_tiling", "max_vert_bright", "max_vert_hue",
+               "max_vert_saturate", "min_vert_bright", "min_vert_hue", "min_vert_saturate",
+               "terrain_type", "tex_gid", "tex_tiling"}));
+  EXPECT_EQ(m["base_tex_size"], 1024);
+  EXPECT_EQ(m["corner_terrain_maps"][0]["tcode"], 8);
+  EXPECT_EQ(m["terrain_desc"][32]["terrain_type"], 32);
+  EXPECT_TRUE(t["terrain_types"][0]["color"].is_string());
+  EXPECT_EQ(keys_of(js.at("sound")["stb_desc"][0]), (V{"ambient_sounds", "stb_id"}));
+  EXPECT_EQ(keys_of(js.at("scene")["scene_types"][0]), (V{"scenes", "stb_index"}));
+}
+
+TEST(RegionJson, TerrainErrorsNameThePath) {
+  auto base = nlohmann::json::parse(region_to_json(synthetic_region(1, 3u)));
+  {
+    auto js = base;
+    js["terrain"]["land_surf"]["selector"] = 1;
+    Error e = error_of_json(js);
+    EXPECT_EQ(e.code, ErrorCode::kUnsupported);
+    EXPECT_NE(e.message.find("terrain.land_surf.selector"), std::string::npos) << e.message;
+  }
+  {
+    auto js = base;
+    js["terrain"]["land_surf"]["tex_merge"]["terrain_desc"][3]["tex_gid"] = -5;
+    Error e = error_of_json(js);
+    EXPECT_NE(e.message.find("terrain.land_surf.tex_merge.terrain_desc[3].tex_gid"),
+              std::string::npos)
+        << e.message;
+  }
+  {
+    auto js = base;
+    js["parts_mask"] = 0x10 | 0x200;  // "sound" and "scene" present without their bits
+    Error e = error_of_json(js);
+    EXPECT_NE(e.message.find("parts_mask"), std::string::npos) << e.message;
+  }
+}
+
+TEST(RegionJson, OlderTailFormDecodesIntoFields) {
+  // A region JSON written before the terrain parts were fields: the bytes after SkyDesc in
+  // "tail". Reading it gives the same Region as the binary decoder.
+  const Region region = synthetic_region(2, 8u);
+  const std::vector<std::uint8_t> bin = encode_region(region);
+  Region old = region;
+  old.sound.reset();
+  old.scene.reset();
+  old.terrain.reset();
+  old.tail.clear();
+  const std::vector<std::uint8_t> head = encode_region(old);
+  old.tail.assign(bin.begin() + static_cast<long>(head.size()), bin.end());
+  auto back = region_from_json(region_to_json(old));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, region);
 }
 
 TEST(RegionJson, ColoursReadFromIntegerOrString) {

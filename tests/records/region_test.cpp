@@ -13,12 +13,15 @@ using test::LeBytes;
 // A small region record built field by field from the table in ac-formats §3:
 // header, LandDefs (8 scalars + 256 floats), GameTime (2 hours, 1 week day, 1 season),
 // parts_mask 0x10 | 0x200, SkyDesc with one day group (2 objects, 2 keyframes, 1 replace),
-// and an 8-byte tail.
+// a TerrainDesc (retail-terrain-texture §1.2-§1.6: one terrain type, a TexMerge with one map of
+// each kind and one descriptor) and an 8-byte tail.
 struct Built {
   std::vector<std::uint8_t> bytes;
   std::size_t version_offset = 0;
   std::size_t times_count_offset = 0;
   std::size_t replace_index_offset = 0;
+  std::size_t terrain_offset = 0;
+  std::size_t selector_offset = 0;
   std::size_t tail_offset = 0;
 };
 
@@ -53,6 +56,15 @@ Built build_record(std::uint32_t version = 3, std::uint32_t replace_index = 1) {
   w.f32(10.0f).f32(900.0f).u32(0xFF000000u).u32(0).u32(1);
   out.replace_index_offset = w.size();
   w.u32(replace_index).u32(0x01002222u).f32(45.0f).f32(50.0f).f32(-1.0f).f32(80.0f);
+  out.terrain_offset = w.size();
+  w.u32(1).pstr("Grassland").u32(0xFF4A944Au).u32(2).u32(0).u32(0xFFFFFFFFu);
+  out.selector_offset = w.size();
+  w.u32(0).u32(1024);                        // LandSurf selector 0 = TexMerge; base_tex_size
+  w.u32(1).u32(8).u32(0x05001371u);          // one corner map
+  w.u32(1).u32(9).u32(0x05001441u);          // one side map
+  w.u32(1).u32(10).u32(0x0500168Cu);         // one road map
+  w.u32(1).u32(32).u32(0x05001458u).u32(2);  // one TMTerrainDesc: road, tiling 2
+  w.u32(11).u32(12).u32(13).u32(14).u32(15).u32(16).u32(4).u32(0x05001786u);
   out.tail_offset = w.size();
   w.u32(0xDEADBEEFu).u32(0x00000001u);
   out.bytes = w.b;
@@ -116,6 +128,26 @@ TEST(RegionDecode, HandBuiltRecordFields) {
   EXPECT_EQ(rep.transparent, 50.0f);
   EXPECT_EQ(rep.luminosity, -1.0f);
   EXPECT_EQ(rep.max_bright, 80.0f);
+  EXPECT_FALSE(r->sound.has_value());
+  EXPECT_FALSE(r->scene.has_value());
+  ASSERT_TRUE(r->terrain.has_value());
+  ASSERT_EQ(r->terrain->terrain_types.size(), 1u);
+  EXPECT_EQ(r->terrain->terrain_types[0].name, "Grassland");
+  EXPECT_EQ(r->terrain->terrain_types[0].color, 0xFF4A944Au);
+  EXPECT_EQ(r->terrain->terrain_types[0].scene_types, (std::vector<std::uint32_t>{0, 0xFFFFFFFFu}));
+  const TexMerge& m = r->terrain->land_surf.tex_merge;
+  EXPECT_EQ(r->terrain->land_surf.selector, 0u);
+  EXPECT_EQ(m.base_tex_size, 1024u);
+  ASSERT_EQ(m.corner_terrain_maps.size(), 1u);
+  EXPECT_EQ(m.corner_terrain_maps[0], (TerrainAlphaMap{8, 0x05001371u}));
+  ASSERT_EQ(m.side_terrain_maps.size(), 1u);
+  EXPECT_EQ(m.side_terrain_maps[0], (TerrainAlphaMap{9, 0x05001441u}));
+  ASSERT_EQ(m.road_maps.size(), 1u);
+  EXPECT_EQ(m.road_maps[0], (RoadAlphaMap{10, 0x0500168Cu}));
+  ASSERT_EQ(m.terrain_desc.size(), 1u);
+  EXPECT_EQ(m.terrain_desc[0].terrain_type, 32u);
+  EXPECT_EQ(m.terrain_desc[0].tex,
+            (TerrainTex{0x05001458u, 2, 11, 12, 13, 14, 15, 16, 4, 0x05001786u}));
   EXPECT_EQ(r->tail, (std::vector<std::uint8_t>{0xEF, 0xBE, 0xAD, 0xDE, 1, 0, 0, 0}));
 }
 
@@ -137,23 +169,82 @@ TEST(RegionDecode, SyntheticRoundTripsExactly) {
   }
 }
 
-TEST(RegionDecode, NoSkyBitPutsEverythingInTail) {
-  Built b = build_record();
-  // parts_mask sits 4 bytes before the tick size; clear the sky bit (keep 0x200).
-  std::size_t mask_at = b.times_count_offset;
-  // Walk: find 0x210 after the seasons; it is the only u32 with that value after the calendar.
+std::size_t mask_offset(const Built& b) {
+  // The only u32 0x210 after the calendar is parts_mask.
   for (std::size_t i = b.times_count_offset; i + 4 <= b.bytes.size(); ++i) {
     if (b.bytes[i] == 0x10 && b.bytes[i + 1] == 0x02 && b.bytes[i + 2] == 0 &&
         b.bytes[i + 3] == 0) {
-      mask_at = i;
-      break;
+      return i;
     }
   }
-  b.bytes[mask_at] = 0x00;
+  return 0;
+}
+
+TEST(RegionDecode, NoSkyBitReadsTerrainRightAfterTheMask) {
+  Built b = build_record();
+  const std::size_t mask_at = mask_offset(b);
+  ASSERT_NE(mask_at, 0u);
+  b.bytes[mask_at] = 0x00;  // keep 0x200, drop the sky bit and the sky bytes
+  b.bytes.erase(b.bytes.begin() + static_cast<long>(mask_at + 4),
+                b.bytes.begin() + static_cast<long>(b.terrain_offset));
   auto r = decode_region(b.bytes);
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_FALSE(r->sky.has_value());
-  EXPECT_EQ(r->tail.size(), b.bytes.size() - mask_at - 4);
+  ASSERT_TRUE(r->terrain.has_value());
+  EXPECT_EQ(r->terrain->land_surf.tex_merge.base_tex_size, 1024u);
+  EXPECT_EQ(r->tail.size(), 8u);
+  EXPECT_EQ(encode_region(*r), b.bytes);
+}
+
+TEST(RegionDecode, SoundAndSceneComeBeforeTerrain) {
+  // ac-formats §3.11: SoundDesc (mask 0x01) then SceneDesc (0x02), then TerrainDesc.
+  Built b = build_record();
+  const std::size_t mask_at = mask_offset(b);
+  b.bytes[mask_at] = 0x13;
+  LeBytes parts;
+  parts.u32(1).u32(0x20000051u).u32(1);                  // one STB with one ambient sound
+  parts.u32(7).f32(0.5f).f32(0.0f).f32(2.0f).f32(9.0f);  // stype, volume, chance, rates
+  parts.u32(2).u32(0).u32(2).u32(0x12000001u).u32(0x12000002u).u32(0xFFFFFFFFu).u32(0);
+  b.bytes.insert(b.bytes.begin() + static_cast<long>(b.terrain_offset), parts.b.begin(),
+                 parts.b.end());
+  auto r = decode_region(b.bytes);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_TRUE(r->sound.has_value());
+  ASSERT_EQ(r->sound->stb_desc.size(), 1u);
+  EXPECT_EQ(r->sound->stb_desc[0].stb_id, 0x20000051u);
+  ASSERT_EQ(r->sound->stb_desc[0].ambient_sounds.size(), 1u);
+  EXPECT_EQ(r->sound->stb_desc[0].ambient_sounds[0], (AmbientSoundDesc{7, 0.5f, 0.0f, 2.0f, 9.0f}));
+  ASSERT_TRUE(r->scene.has_value());
+  ASSERT_EQ(r->scene->scene_types.size(), 2u);
+  EXPECT_EQ(r->scene->scene_types[0].stb_index, 0u);
+  EXPECT_EQ(r->scene->scene_types[0].scenes,
+            (std::vector<std::uint32_t>{0x12000001u, 0x12000002u}));
+  EXPECT_EQ(r->scene->scene_types[1].stb_index, 0xFFFFFFFFu);
+  EXPECT_TRUE(r->scene->scene_types[1].scenes.empty());
+  ASSERT_TRUE(r->terrain.has_value());
+  EXPECT_EQ(r->terrain->terrain_types[0].name, "Grassland");
+  EXPECT_EQ(encode_region(*r), b.bytes);
+}
+
+TEST(RegionDecode, PalShiftSelectorIsRejectedWithItsOffset) {
+  Built b = build_record();
+  b.bytes[b.selector_offset] = 1;
+  auto r = decode_region(b.bytes);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kUnsupported);
+  EXPECT_NE(r.error().message.find("byte offset " + std::to_string(b.selector_offset)),
+            std::string::npos)
+      << r.error().message;
+  EXPECT_NE(r.error().message.find("0x13000000"), std::string::npos) << r.error().message;
+}
+
+TEST(RegionDecode, RecordEndingAfterSkyHasNoTerrain) {
+  Built b = build_record();
+  b.bytes.resize(b.terrain_offset);
+  auto r = decode_region(b.bytes);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_FALSE(r->terrain.has_value());
+  EXPECT_TRUE(r->tail.empty());
   EXPECT_EQ(encode_region(*r), b.bytes);
 }
 
@@ -216,6 +307,7 @@ TEST(RegionDecode, ReplaceObjectIndexOutOfRangeIsRejected) {
 TEST(RegionDecode, EveryTruncationIsAnError) {
   Built b = build_record();
   for (std::size_t n = 0; n < b.tail_offset; ++n) {
+    if (n == b.terrain_offset) continue;  // ends right after SkyDesc: a record with no terrain
     std::vector<std::uint8_t> cut(b.bytes.begin(), b.bytes.begin() + static_cast<long>(n));
     auto r = decode_region(cut);
     ASSERT_FALSE(r.ok()) << "prefix " << n << " decoded";
