@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -95,6 +96,9 @@ struct MergeOptions {
   // top-left crop of each texture with the base shifted down (docs/terrain-texture.md, an
   // unconfirmed reading). false builds the full-detail composite and box-filters it down instead.
   bool literal_reduced_detail = true;
+  // Called with the composite after the base layer and after each merged layer (docs pictures,
+  // `aclight terrain-texture --layers`): a name ("base", "overlay 0", "road 0") and the image.
+  std::function<void(const std::string& layer, const RgbaImage& image)> on_layer;
 };
 
 // One cell's finished texture.

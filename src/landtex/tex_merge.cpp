@@ -251,6 +251,13 @@ Result<MergedTexture> TexMerger::build_at(std::uint32_t pcode, std::uint32_t n) 
         "base layer (terrain " + std::to_string(choice.base) + "): " + base_image.error().message));
   }
   ACLIGHT_TRY(tile_base(scratch_, n, **base_image, base_desc->tex.tex_tiling, pcode));
+  const auto observe = [&](const std::string& name) {
+    if (!options_.on_layer) return;
+    const std::vector<std::uint8_t> now(scratch_.begin(),
+                                        scratch_.begin() + static_cast<long>(composite_bytes));
+    options_.on_layer(name, to_rgba(now, n));
+  };
+  observe("base");
 
   // One layer: its alpha and colour images (missing ones skip the layer unless strict).
   const auto layer = [&](const std::string& what, std::uint32_t texture_gid,
@@ -266,18 +273,22 @@ Result<MergedTexture> TexMerger::build_at(std::uint32_t pcode, std::uint32_t n) 
     }
     return merge_layer(scratch_, n, **colour, **alpha, a.rotation, pcode);
   };
-  for (const CellTextureChoice::Overlay& o : choice.overlays) {
+  for (std::size_t i = 0; i < choice.overlays.size(); ++i) {
+    const CellTextureChoice::Overlay& o = choice.overlays[i];
     const TMTerrainDesc* d = terrain_tex(merge_, o.layer.terrain);
     ACLIGHT_TRY(layer("overlay terrain " + std::to_string(o.layer.terrain) + " code " +
                           std::to_string(o.layer.code),
                       d->tex.tex_gid, o.alpha));
+    observe("overlay " + std::to_string(i));
   }
   if (choice.error) {
     return Error{choice.error->code, "terrain texture: " + choice.error->message};
   }
   const TMTerrainDesc* road = terrain_tex(merge_, kRoadTerrainType);
-  for (const CellTextureChoice::Road& r : choice.roads) {
+  for (std::size_t i = 0; i < choice.roads.size(); ++i) {
+    const CellTextureChoice::Road& r = choice.roads[i];
     ACLIGHT_TRY(layer("road code " + std::to_string(r.code), road->tex.tex_gid, r.alpha));
+    observe("road " + std::to_string(i));
   }
 
   out.x8r8g8b8.assign(scratch_.begin(), scratch_.begin() + static_cast<long>(composite_bytes));

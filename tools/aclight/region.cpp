@@ -53,7 +53,18 @@ void summary(const aclight::Region& r) {
   } else {
     std::cout << "  sky         (none)\n";
   }
-  std::cout << "  tail        " << r.tail.size() << " bytes after SkyDesc\n";
+  if (r.sound) std::cout << "  sound       " << r.sound->stb_desc.size() << " ambient tables\n";
+  if (r.scene) std::cout << "  scene       " << r.scene->scene_types.size() << " scene types\n";
+  if (r.terrain) {
+    const aclight::TexMerge& m = r.terrain->land_surf.tex_merge;
+    std::cout << "  terrain     " << r.terrain->terrain_types.size() << " types; TexMerge "
+              << m.base_tex_size << " texels, " << m.corner_terrain_maps.size() << " corner / "
+              << m.side_terrain_maps.size() << " side / " << m.road_maps.size() << " road maps, "
+              << m.terrain_desc.size() << " terrain textures\n";
+  } else {
+    std::cout << "  terrain     (none)\n";
+  }
+  std::cout << "  tail        " << r.tail.size() << " bytes after the decoded parts\n";
 }
 
 int run(const Args& a) {
