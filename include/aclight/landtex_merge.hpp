@@ -123,11 +123,14 @@ class ACLIGHT_API TexMerger {
   // base image missing, an overlay without a usable alpha map, a walk outside an image) is an
   // Error naming the pcode and the id; retail then caches the surface with no texture.
   Result<MergedTexture> build(std::uint32_t pcode);
+  // The same into `out`, reusing its buffers (nothing is allocated when they already hold N x N
+  // texels: a renderer's staging texture, the benchmark). On error `out` holds partial results.
+  Status build_into(std::uint32_t pcode, MergedTexture& out);
   const TexMerge& tex_merge() const { return merge_; }
   const MergeOptions& options() const { return options_; }
 
  private:
-  Result<MergedTexture> build_at(std::uint32_t pcode, std::uint32_t n);
+  Status build_at(std::uint32_t pcode, std::uint32_t n, MergedTexture& out);
   TexMerge merge_;
   std::shared_ptr<TerrainImageSource> images_;
   MergeOptions options_;
@@ -148,6 +151,9 @@ ACLIGHT_API std::uint8_t merge_byte(std::uint8_t d, std::uint8_t s, std::uint8_t
 // floor((p00 + p01 + p10 + p11 + 2) / 4) (D3DXFilterTexture BOX). An odd edge mirrors its last
 // texel. Level 0 is the image itself.
 ACLIGHT_API std::vector<RgbaImage> mip_chain(const RgbaImage& level0, int max_levels = 4);
+// The lower levels only, into `levels` (levels[0] is level 1), reusing its buffers.
+ACLIGHT_API void mip_levels_into(const RgbaImage& level0, std::vector<RgbaImage>& levels,
+                                 int max_levels = 4);
 // The bytes of a chain (what a cache entry costs).
 ACLIGHT_API std::size_t mip_chain_bytes(std::uint32_t n, int max_levels = 4);
 

@@ -16,26 +16,25 @@ int level_count(std::uint32_t n, int max_levels) {
   return std::max(1, std::min(max_levels, 1 + log2));
 }
 
-RgbaImage halve(const RgbaImage& in) {
-  RgbaImage out;
+void halve_into(const RgbaImage& in, RgbaImage& out) {
   out.width = std::max(1, in.width / 2);
   out.height = std::max(1, in.height / 2);
   out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
+  const std::size_t in_row = static_cast<std::size_t>(in.width) * 4;
   for (int y = 0; y < out.height; ++y) {
-    const int y0 = std::min(2 * y, in.height - 1), y1 = std::min(2 * y + 1, in.height - 1);
-    for (int x = 0; x < out.width; ++x) {
-      const int x0 = std::min(2 * x, in.width - 1), x1 = std::min(2 * x + 1, in.width - 1);
-      const auto at = [&](int xx, int yy) {
-        return in.rgba.data() + (static_cast<std::size_t>(yy) * in.width + xx) * 4;
-      };
-      const std::uint8_t *a = at(x0, y0), *b = at(x1, y0), *c = at(x0, y1), *d = at(x1, y1);
-      std::uint8_t* o = out.rgba.data() + (static_cast<std::size_t>(y) * out.width + x) * 4;
+    // An edge of 1 mirrors its last texel (BOX | MIRROR).
+    const std::uint8_t* r0 = in.rgba.data() + std::min(2 * y, in.height - 1) * in_row;
+    const std::uint8_t* r1 = in.rgba.data() + std::min(2 * y + 1, in.height - 1) * in_row;
+    std::uint8_t* o = out.rgba.data() + static_cast<std::size_t>(y) * out.width * 4;
+    const int step = in.width > 1 ? 4 : 0;
+    for (int x = 0; x < out.width; ++x, o += 4) {
+      const std::size_t c0 = static_cast<std::size_t>(2 * x) * 4;
       for (int k = 0; k < 4; ++k) {
-        o[k] = static_cast<std::uint8_t>((a[k] + b[k] + c[k] + d[k] + 2u) / 4u);
+        const unsigned sum = r0[c0 + k] + r0[c0 + step + k] + r1[c0 + k] + r1[c0 + step + k];
+        o[k] = static_cast<std::uint8_t>((sum + 2u) >> 2);
       }
     }
   }
-  return out;
 }
 
 }  // namespace
@@ -45,8 +44,16 @@ std::vector<RgbaImage> mip_chain(const RgbaImage& level0, int max_levels) {
   chain.push_back(level0);
   const int levels = level_count(
       static_cast<std::uint32_t>(std::max(1, std::max(level0.width, level0.height))), max_levels);
-  for (int i = 1; i < levels; ++i) chain.push_back(halve(chain.back()));
+  chain.resize(static_cast<std::size_t>(levels));
+  for (int i = 1; i < levels; ++i) halve_into(chain[i - 1], chain[i]);
   return chain;
+}
+
+void mip_levels_into(const RgbaImage& level0, std::vector<RgbaImage>& out, int max_levels) {
+  const int levels = level_count(
+      static_cast<std::uint32_t>(std::max(1, std::max(level0.width, level0.height))), max_levels);
+  out.resize(static_cast<std::size_t>(levels - 1));
+  for (int i = 1; i < levels; ++i) halve_into(i == 1 ? level0 : out[i - 2], out[i - 1]);
 }
 
 std::size_t mip_chain_bytes(std::uint32_t n, int max_levels) {

@@ -121,19 +121,38 @@ Status merge_layer(std::vector<std::uint8_t>& scratch, std::uint32_t n, const Te
   const std::uint8_t* alpha = a.alpha.data();
   const std::uint8_t* src = s.bgra.data();
   const std::int64_t wmask = w - 1;
+  const auto blend = [](std::uint8_t* d, const std::uint8_t* sp, unsigned ap) {
+    const unsigned bp = 256u - ap;
+    d[0] = static_cast<std::uint8_t>((ap * d[0] + bp * sp[0]) >> 8);
+    d[1] = static_cast<std::uint8_t>((ap * d[1] + bp * sp[1]) >> 8);
+    d[2] = static_cast<std::uint8_t>((ap * d[2] + bp * sp[2]) >> 8);
+  };
   for (std::int64_t y = 0; y < nn; ++y) {
-    std::uint8_t* d = scratch.data() + y * nn * 4;
+    std::uint8_t* drow = scratch.data() + y * nn * 4;
     const std::int64_t row_alpha = wk.start + walk_coord(y) * wk.dy;
-    const std::uint8_t* srow = replicate ? src + (y % h) * w * 4 : src + y * w * 4;
-    for (std::int64_t x = 0; x < nn; ++x, d += 4) {
-      const std::uint8_t av = alpha[row_alpha + walk_coord(x) * wk.dx];
-      if (av == 255) continue;
-      const std::uint8_t* sp = srow + (replicate ? (x & wmask) : x) * 4;
-      const unsigned ap = av > 128 ? av + 1u : av;
-      const unsigned bp = 256u - ap;
-      d[0] = static_cast<std::uint8_t>((ap * d[0] + bp * sp[0]) >> 8);
-      d[1] = static_cast<std::uint8_t>((ap * d[1] + bp * sp[1]) >> 8);
-      d[2] = static_cast<std::uint8_t>((ap * d[2] + bp * sp[2]) >> 8);
+    if (replicate) {
+      // Each alpha texel covers `up` composite texels of the row; colour wraps every w texels.
+      const std::uint8_t* srow = src + (y % h) * w * 4;
+      std::int64_t x = 0;
+      for (std::int64_t ax = 0; x < nn; ++ax) {
+        const std::uint8_t av = alpha[row_alpha + ax * wk.dx];
+        const std::int64_t end = std::min(x + up, nn);
+        if (av == 255) {  // the alpha-255 rule: the texel is left as it is
+          x = end;
+          continue;
+        }
+        const unsigned ap = av > 128 ? av + 1u : av;
+        for (; x < end; ++x) blend(drow + x * 4, srow + (x & wmask) * 4, ap);
+      }
+    } else {
+      const std::uint8_t* srow = src + y * w * 4;
+      const std::uint8_t* ap_row = alpha + row_alpha;
+      const std::int64_t adx = step * wk.dx;
+      for (std::int64_t x = 0; x < nn; ++x) {
+        const std::uint8_t av = ap_row[x * adx];
+        if (av == 255) continue;
+        blend(drow + x * 4, srow + x * 4, av > 128 ? av + 1u : av);
+      }
     }
   }
   return {};
@@ -159,17 +178,23 @@ std::vector<std::uint8_t> halve(const std::vector<std::uint8_t>& in, std::uint32
   return out;
 }
 
-RgbaImage to_rgba(const std::vector<std::uint8_t>& bgrx, std::uint32_t n) {
-  RgbaImage img;
+void to_rgba_into(const std::vector<std::uint8_t>& bgrx, std::uint32_t n, RgbaImage& img) {
   img.width = static_cast<int>(n);
   img.height = static_cast<int>(n);
   img.rgba.resize(bgrx.size());
-  for (std::size_t i = 0; i < bgrx.size(); i += 4) {
-    img.rgba[i] = bgrx[i + 2];
-    img.rgba[i + 1] = bgrx[i + 1];
-    img.rgba[i + 2] = bgrx[i];
-    img.rgba[i + 3] = 255;  // X8R8G8B8 samples alpha 1
+  const std::size_t texels = bgrx.size() / 4;
+  for (std::size_t i = 0; i < texels; ++i) {
+    std::uint32_t v;
+    std::memcpy(&v, bgrx.data() + i * 4, 4);
+    // Bytes B, G, R, X -> R, G, B, 255 (X8R8G8B8 samples alpha 1).
+    const std::uint32_t o = ((v >> 16) & 0xFFu) | (v & 0xFF00u) | ((v & 0xFFu) << 16) | 0xFF000000u;
+    std::memcpy(img.rgba.data() + i * 4, &o, 4);
   }
+}
+
+RgbaImage to_rgba(const std::vector<std::uint8_t>& bgrx, std::uint32_t n) {
+  RgbaImage img;
+  to_rgba_into(bgrx, n, img);
   return img;
 }
 
@@ -186,6 +211,12 @@ TexMerger::TexMerger(TexMerge merge, std::shared_ptr<TerrainImageSource> images,
     : merge_(std::move(merge)), images_(std::move(images)), options_(options) {}
 
 Result<MergedTexture> TexMerger::build(std::uint32_t pcode) {
+  MergedTexture out;
+  ACLIGHT_TRY(build_into(pcode, out));
+  return out;
+}
+
+Status TexMerger::build_into(std::uint32_t pcode, MergedTexture& t) {
   if (merge_.base_tex_size == 0 || merge_.base_tex_size > kMaxBaseTexSize) {
     return build_error(pcode, ErrorCode::kBadValue,
                        "base_tex_size " + std::to_string(merge_.base_tex_size) + " is outside 1.." +
@@ -193,9 +224,9 @@ Result<MergedTexture> TexMerger::build(std::uint32_t pcode) {
   }
   const std::uint32_t n = cell_texture_size(merge_.base_tex_size, pcode, options_.detail);
   const std::uint32_t full = std::max<std::uint32_t>(8, merge_.base_tex_size);
-  if (options_.literal_reduced_detail || n >= full) return build_at(pcode, n);
+  if (options_.literal_reduced_detail || n >= full) return build_at(pcode, n, t);
   // The switch: the full-detail composite (same pcode, same choices), box-filtered down.
-  ACLIGHT_TRY_ASSIGN(MergedTexture t, build_at(pcode, full));
+  ACLIGHT_TRY(build_at(pcode, full, t));
   std::uint32_t size = full;
   while (size / 2 >= n && size % 2 == 0) {
     t.x8r8g8b8 = halve(t.x8r8g8b8, size);
@@ -213,12 +244,12 @@ Result<MergedTexture> TexMerger::build(std::uint32_t pcode) {
     t.x8r8g8b8 = std::move(out);
   }
   t.size = n;
-  t.image = to_rgba(t.x8r8g8b8, n);
-  return t;
+  to_rgba_into(t.x8r8g8b8, n, t.image);
+  return {};
 }
 
-Result<MergedTexture> TexMerger::build_at(std::uint32_t pcode, std::uint32_t n) {
-  MergedTexture out;
+Status TexMerger::build_at(std::uint32_t pcode, std::uint32_t n, MergedTexture& out) {
+  out.skipped.clear();
   out.pcode = pcode;
   out.size = n;
   out.choice = choose_cell_texture(merge_, pcode);
@@ -230,7 +261,7 @@ Result<MergedTexture> TexMerger::build_at(std::uint32_t pcode, std::uint32_t n) 
   const std::size_t composite_bytes = static_cast<std::size_t>(n) * n * 4;
 
   // Base layer (the road texture for a full-road cell). Its failure fills the composite green.
-  const auto fail_green = [&](Error e) -> Result<MergedTexture> {
+  const auto fail_green = [&](Error e) -> Status {
     for (std::size_t i = 0; i < composite_bytes; i += 4) {
       scratch_[i] = 0x00;
       scratch_[i + 1] = 0xFF;
@@ -292,8 +323,8 @@ Result<MergedTexture> TexMerger::build_at(std::uint32_t pcode, std::uint32_t n) 
   }
 
   out.x8r8g8b8.assign(scratch_.begin(), scratch_.begin() + static_cast<long>(composite_bytes));
-  out.image = to_rgba(out.x8r8g8b8, n);
-  return out;
+  to_rgba_into(out.x8r8g8b8, n, out.image);
+  return {};
 }
 
 Result<MergedTexture> merge_cell_texture(const TexMerge& merge,
