@@ -2,6 +2,8 @@
 # a synthetic region and world, and the builtin procedural landscape.
 target_sources(aclight PRIVATE synthetic_region.cpp synthetic_landblock.cpp synthetic_world.cpp
                                builtin_terrain.cpp)
+# Terrain textures, alpha maps and road maps for a TexMerge (docs/terrain-texture.md).
+target_sources(aclight PRIVATE synthetic_terrain_textures.cpp)
 # The embedded parameters: a custom command's output is only visible to targets of its own
 # directory, so the bytes are compiled in an object library here and linked into aclight.
 add_library(aclight_terrain_data OBJECT)

@@ -135,6 +135,23 @@ TEST_F(CliTerrainTexture, ContactSheetOfALandblock) {
   EXPECT_TRUE(read_png_rgba(sheet).ok());
 }
 
+TEST_F(CliTerrainTexture, BuiltinLandscapeWithSyntheticTextures) {
+  // No retail file: the builtin region, a block of the builtin landscape, synthetic textures.
+  const std::string sheet = dir_.file("builtin.png");
+  CliRun r = run(dir_, "terrain-texture builtin --landblock builtin 0xA9B4 --contact-sheet " +
+                           sheet + " --json --tile 32");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& c : j["codes"]) EXPECT_TRUE(c["built"].get<bool>()) << c;
+  EXPECT_TRUE(read_png_rgba(sheet).ok());
+  const std::string png = dir_.file("one.png");
+  r = run(dir_, "terrain-texture builtin --pcode 0x1000A1F4 -o " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto img = read_png_rgba(png);
+  ASSERT_TRUE(img.ok());
+  EXPECT_EQ(img->width, 256);
+}
+
 TEST_F(CliTerrainTexture, ErrorsAreClear) {
   CliRun r = run(dir_, "terrain-texture " + portal_);
   EXPECT_EQ(r.exit_code, 2);
@@ -144,12 +161,11 @@ TEST_F(CliTerrainTexture, ErrorsAreClear) {
   r = run(dir_, "terrain-texture " + portal_ + " --landblock " + cell_ + " 0x0101 --cell 0,0");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("0x0101FFFF"), std::string::npos) << r.err;
-  // builtin has no texture dat: choices print, a PNG needs --portal.
-  r = run(dir_, "terrain-texture builtin --pcode 0x10008508 --json");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  r = run(dir_, "terrain-texture builtin --pcode 0x10008508 -o " + dir_.file("x.png"));
+  // A texture missing from the portal names its id.
+  r = run(dir_, "terrain-texture builtin --portal " + cell_ + " --pcode 0x10008508 -o " +
+                    dir_.file("x.png"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("--portal"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0x05F00001"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 // single-texture flags); -o writes the merged texture, --layers each stage of the merge, and
 // --contact-sheet every distinct code of a landblock side by side. REGION is a portal dat (its
 // 0x13000000 region and its textures are used), a region JSON or `builtin`; --portal names the
-// dat the textures come from otherwise.
+// dat the textures come from otherwise, and without one the synthetic textures
+// (aclight/synthetic_terrain_textures.hpp) stand in. `--landblock builtin 0xXXYY` takes a block of
+// the builtin landscape.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "aclight/builtin_terrain.hpp"
 #include "aclight/dat.hpp"
 #include "aclight/image.hpp"
 #include "aclight/landblock.hpp"
@@ -22,6 +25,7 @@
 #include "aclight/landtex_merge.hpp"
 #include "aclight/load_region.hpp"
 #include "aclight/record_id.hpp"
+#include "aclight/synthetic_terrain_textures.hpp"
 #include "command.hpp"
 
 namespace aclight::cli {
@@ -55,13 +59,25 @@ bool is_dat(const std::string& path) {
   return path != "builtin" && std::filesystem::is_regular_file(path) && DatFile::open(path).ok();
 }
 
-// The record reader of the texture dat(s): the portal, then the high-res dat as a fallback.
-Result<RecordReader> texture_reader(const Args& a) {
+// The record reader of the texture dat(s): the portal, then the high-res dat as a fallback; with
+// no dat, the synthetic textures of the region's TexMerge.
+Result<RecordReader> texture_reader(const Args& a, const Region& region) {
   std::string portal = a.portal;
   if (portal.empty() && is_dat(a.region)) portal = a.region;
   if (portal.empty()) {
-    return Error{ErrorCode::kNotFound,
-                 "no texture source: give a portal dat as REGION or with --portal"};
+    auto records = std::make_shared<std::map<std::uint32_t, std::vector<std::uint8_t>>>();
+    for (DatWriteRecord& r : synthetic_terrain_texture_records(region.terrain->land_surf.tex_merge,
+                                                               region.terrain->terrain_types)) {
+      (*records)[r.id] = std::move(r.bytes);
+    }
+    return RecordReader([records](std::uint32_t id) -> Result<std::vector<std::uint8_t>> {
+      auto it = records->find(id);
+      if (it == records->end()) {
+        return Error{ErrorCode::kNotFound,
+                     "record " + format_record_id(id) + " is not among the synthetic textures"};
+      }
+      return it->second;
+    });
   }
   ACLIGHT_TRY_ASSIGN(DatFile p, DatFile::open(portal));
   auto main = std::make_shared<DatFile>(std::move(p));
@@ -79,13 +95,23 @@ Result<RecordReader> texture_reader(const Args& a) {
   });
 }
 
-Result<Landblock> read_landblock(const std::string& path, const std::string& xxyy) {
+Result<Landblock> read_landblock(const std::string& path, const std::string& xxyy,
+                                 const Region& region) {
   const std::optional<std::uint32_t> v = parse_record_id(xxyy);
   if (!v || *v > 0xFFFFu) {
     return Error{ErrorCode::kParse, "landblock \"" + xxyy + "\" is not 0xXXYY"};
   }
-  ACLIGHT_TRY_ASSIGN(DatFile dat, DatFile::open(path));
   const std::uint32_t id = (*v << 16) | 0xFFFFu;
+  if (path == "builtin") {
+    ACLIGHT_TRY_ASSIGN(std::vector<Landblock> blocks,
+                       builtin_terrain(builtin_terrain_area(), terrain_height_table(region)));
+    for (const Landblock& b : blocks) {
+      if (b.id == id) return b;
+    }
+    return Error{ErrorCode::kNotFound,
+                 "landblock " + format_record_id(id) + " is not in the builtin landscape"};
+  }
+  ACLIGHT_TRY_ASSIGN(DatFile dat, DatFile::open(path));
   ACLIGHT_TRY_ASSIGN(std::vector<std::uint8_t> bytes, dat.read(id));
   return decode_landblock(bytes);
 }
@@ -175,7 +201,7 @@ int run(const Args& a) {
 
   std::optional<Landblock> block;
   if (by_cell) {
-    auto b = read_landblock(a.landblock[0], a.landblock[1]);
+    auto b = read_landblock(a.landblock[0], a.landblock[1], *region);
     if (!b) return fail(b.error());
     block = *b;
   }
@@ -202,7 +228,7 @@ int run(const Args& a) {
   const bool need_images = !a.out.empty() || !a.layers.empty() || !a.contact_sheet.empty();
   std::shared_ptr<TerrainImageSource> images;
   if (need_images) {
-    auto reader = texture_reader(a);
+    auto reader = texture_reader(a, *region);
     if (!reader) return fail(reader.error());
     images = std::make_shared<DatTerrainImages>(*reader, DatTerrainImageOptions{!a.high_detail});
   }
@@ -294,7 +320,8 @@ CommandRegistrar reg{
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
       app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
-      app.add_option("--landblock", a->landblock, "CELL.dat 0xXXYY: the landblock of the cell")
+      app.add_option("--landblock", a->landblock,
+                     "CELL.dat 0xXXYY: the landblock of the cell (CELL.dat may be builtin)")
           ->expected(2);
       app.add_option("--cell", a->cell, "X,Y: the cell (X east, Y north, 0..7)");
       app.add_option("--pcode", a->pcode, "a palette code instead of a cell (0x...)");
