@@ -20,6 +20,7 @@
 #include "aclight/builtin_terrain.hpp"
 #include "aclight/dat.hpp"
 #include "aclight/image.hpp"
+#include "aclight/land_surf_cache.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/landtex.hpp"
 #include "aclight/landtex_merge.hpp"
@@ -40,6 +41,8 @@ struct Args {
   std::string out;
   std::string layers;
   std::string contact_sheet;
+  std::string mosaic;
+  bool flat = false;
   std::string portal;
   std::string high_res;
   int detail = 0;
@@ -182,9 +185,10 @@ int run(const Args& a) {
   if (!a.pcode.empty() && by_cell) return usage("give --pcode or --landblock, not both");
   if (a.pcode.empty() && !by_cell)
     return usage("give --pcode 0x... or --landblock CELL.dat 0xXXYY");
-  if (by_cell && a.cell.empty() && a.contact_sheet.empty()) {
-    return usage("--landblock needs --cell X,Y or --contact-sheet FILE");
+  if (by_cell && a.cell.empty() && a.contact_sheet.empty() && a.mosaic.empty()) {
+    return usage("--landblock needs --cell X,Y, --contact-sheet FILE or --mosaic FILE");
   }
+  if (!a.mosaic.empty() && !by_cell) return usage("--mosaic needs --landblock");
   if (!a.contact_sheet.empty() && !by_cell) return usage("--contact-sheet needs --landblock");
   if (a.lod != 1 && a.lod != 2 && a.lod != 4 && a.lod != 8) {
     return usage("--lod is the cells per block side: 8, 4, 2 or 1");
@@ -225,12 +229,67 @@ int run(const Args& a) {
   mo.detail.landscape_texture_detail = a.detail;
   mo.strict = a.strict;
   mo.literal_reduced_detail = !a.resampled;
-  const bool need_images = !a.out.empty() || !a.layers.empty() || !a.contact_sheet.empty();
+  const bool need_images =
+      !a.out.empty() || !a.layers.empty() || !a.contact_sheet.empty() || !a.mosaic.empty();
   std::shared_ptr<TerrainImageSource> images;
   if (need_images) {
     auto reader = texture_reader(a, *region);
     if (!reader) return fail(reader.error());
     images = std::make_shared<DatTerrainImages>(*reader, DatTerrainImageOptions{!a.high_detail});
+  }
+
+  if (!a.mosaic.empty()) {
+    // The block seen from above, north up: cell (x, y) at column x, row lod - 1 - y, each cell
+    // its cached surface (one per distinct pcode, LandSurf::SelectTerrain).
+    LandSurfCache cache(TexMerger(merge, images, mo));
+    RgbaImage pic;
+    pic.width = pic.height = a.lod * a.tile;
+    pic.rgba.assign(static_cast<std::size_t>(pic.width) * pic.height * 4, 255);
+    // --flat: what aclight drew before terrain textures, each vertex its type's colour
+    // (TerrainType::color), interpolated across the cell.
+    for (int x = 0; x < a.lod && a.flat; ++x) {
+      for (int y = 0; y < a.lod; ++y) {
+        const PcodeFields f = pcode_fields(palette_code(*block, x, y, a.lod));
+        const auto colour = [&](int corner, int shift) {
+          const std::uint32_t t = f.type[corner];
+          const std::uint32_t c = t < region->terrain->terrain_types.size()
+                                      ? region->terrain->terrain_types[t].color
+                                      : 0xFF808080u;
+          return static_cast<double>((c >> shift) & 0xFF);
+        };
+        for (int py = 0; py < a.tile; ++py) {
+          const double v = (py + 0.5) / a.tile;  // 0 = north
+          for (int px = 0; px < a.tile; ++px) {
+            const double u = (px + 0.5) / a.tile;
+            std::uint8_t* d = pic.rgba.data() +
+                              (static_cast<std::size_t>((a.lod - 1 - y) * a.tile + py) * pic.width +
+                               x * a.tile + px) *
+                                  4;
+            for (int k = 0; k < 3; ++k) {
+              const int shift = 16 - 8 * k;  // R, G, B of 0xAARRGGBB
+              const double south = colour(0, shift) * (1 - u) + colour(1, shift) * u;
+              const double north = colour(3, shift) * (1 - u) + colour(2, shift) * u;
+              d[k] = static_cast<std::uint8_t>(std::lround(north * (1 - v) + south * v));
+            }
+          }
+        }
+      }
+    }
+    for (int x = 0; x < a.lod && !a.flat; ++x) {
+      for (int y = 0; y < a.lod; ++y) {
+        auto s = cache.acquire(palette_code(*block, x, y, a.lod));
+        if (!s) return fail(s.error());
+        if ((*s)->error) std::cerr << "aclight: " << (*s)->error->message << "\n";
+        if ((*s)->mips.empty()) continue;  // a failed build draws white
+        blit(pic, x * a.tile, (a.lod - 1 - y) * a.tile, (*s)->mips[0], a.tile);
+      }
+    }
+    Status st = write_png_rgba(a.mosaic, pic);
+    if (!st) return fail(st.error());
+    const LandSurfCacheStats cs = cache.stats();
+    std::cerr << "aclight: wrote " << a.mosaic << " (" << a.lod * a.lod << " cells, " << cs.builds
+              << " textures built, " << cs.hits << " shared)\n";
+    if (a.cell.empty() && a.contact_sheet.empty()) return 0;
   }
 
   if (!a.contact_sheet.empty()) {
@@ -301,9 +360,28 @@ int run(const Args& a) {
         }
       };
     }
+    std::vector<RgbaImage> stages;
+    if (!a.layers.empty()) {
+      mo.on_layer = [&, write = mo.on_layer](const std::string& name, const RgbaImage& img) {
+        write(name, img);
+        stages.push_back(img);
+      };
+    }
     TexMerger merger(merge, images, mo);
     auto t = merger.build(pcode);
     if (!t) return fail(t.error());
+    if (!stages.empty()) {  // all stages side by side: strip.png
+      const int gap = 4, side = static_cast<int>(t->size);
+      RgbaImage strip;
+      strip.width = static_cast<int>(stages.size()) * (side + gap) - gap;
+      strip.height = side;
+      strip.rgba.assign(static_cast<std::size_t>(strip.width) * side * 4, 255);
+      for (std::size_t i = 0; i < stages.size(); ++i) {
+        blit(strip, static_cast<int>(i) * (side + gap), 0, stages[i], side);
+      }
+      const std::string path = (std::filesystem::path(a.layers) / "strip.png").string();
+      if (Status s = write_png_rgba(path, strip); !s) return fail(s.error());
+    }
     for (const std::string& s : t->skipped) std::cerr << "aclight: skipped " << s << "\n";
     if (!a.out.empty()) {
       Status s = write_png_rgba(a.out, t->image);
@@ -330,6 +408,9 @@ CommandRegistrar reg{
       app.add_option("--layers", a->layers, "write each stage of the merge to DIR (PNG)");
       app.add_option("--contact-sheet", a->contact_sheet,
                      "every distinct code of the landblock on one PNG");
+      app.add_option("--mosaic", a->mosaic,
+                     "the whole landblock from above, north up, one texture per cell (PNG)");
+      app.add_flag("--flat", a->flat, "--mosaic with the type colours instead of the textures");
       app.add_option("--portal", a->portal, "the dat the textures come from (default: REGION)");
       app.add_option("--high-res", a->high_res, "client_highres.dat, read where the portal lacks");
       app.add_option("--detail", a->detail, "Render.LandscapeTextureDetail 0..4")
