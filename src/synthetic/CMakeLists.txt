@@ -4,6 +4,8 @@
 target_sources(aclight PRIVATE synthetic_region.cpp synthetic_landblock.cpp synthetic_world.cpp
                                builtin_terrain.cpp synthetic_assets.cpp asset_builder.cpp
                                asset_textures.cpp asset_sky.cpp asset_objects.cpp asset_dungeon.cpp)
+# Terrain textures, alpha maps and road maps for a TexMerge (docs/terrain-texture.md).
+target_sources(aclight PRIVATE synthetic_terrain_textures.cpp)
 # The embedded parameters: a custom command's output is only visible to targets of its own
 # directory, so the bytes are compiled in an object library here and linked into aclight.
 add_library(aclight_terrain_data OBJECT)
