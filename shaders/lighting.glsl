@@ -63,9 +63,22 @@ float acl_to_byte(float c) {
 
 vec3 acl_to_bytes(vec3 c) { return vec3(acl_to_byte(c.r), acl_to_byte(c.g), acl_to_byte(c.b)); }
 
-// D3D linear fog on view depth (spec §7): 1 at min, 0 at max.
-vec3 acl_apply_fog(vec3 color, float depth, bool fog_on) {
-  if (!fog_on || fog_params.z < 0.5 || fog_params.y <= fog_params.x) return color;
-  float f = clamp((fog_params.y - depth) / (fog_params.y - fog_params.x), 0.0, 1.0);
-  return mix(fog_color.rgb, color, f);
+// Retail fog (include/aclight/fog.hpp, docs/gpu.md "Fog"): D3D linear vertex fog with
+// RANGEFOGENABLE, so per vertex on the radial eye-to-vertex distance d,
+// f = clamp01((end − d)/(end − start)), in the float order of fog_distance and fog_factor.
+float acl_fog_factor(vec3 p, vec3 eye) {
+  vec3 e = p - eye;
+  float yz = e.y * e.y + e.z * e.z;
+  float d = sqrt(e.x * e.x + yz);
+  float span = fog_params.y - fog_params.x;
+  if (span == 0.0) return d < fog_params.y ? 1.0 : 0.0;
+  float f = (fog_params.y - d) / span;
+  f = f > 0.0 ? f : 0.0;
+  return f < 1.0 ? f : 1.0;
+}
+
+// The device's blend of the final colour: f·c + (1 − f)·fog colour (apply_fog).
+vec3 acl_fog_blend(vec3 c, float f) {
+  float g = 1.0 - f;
+  return fog_color.rgb * g + c * f;
 }

@@ -19,6 +19,6 @@ void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
   vec3 n = u_transform_normals ? normalize(u_normal_matrix * a_normal) : a_normal;
   vec4 view = u_view * world;
-  acl_vertex(world.xyz, n, a_albedo.rgb, -view.z);
+  acl_vertex(world.xyz, n, a_albedo.rgb);
   gl_Position = u_proj * view;
 }

@@ -18,6 +18,6 @@ void main() {
   vec4 world = a_model * vec4(a_position, 1.0);
   vec3 n = u_transform_normals ? normalize(mat3(a_model) * a_normal) : a_normal;
   vec4 view = u_view * world;
-  acl_vertex(world.xyz, n, a_albedo.rgb, -view.z);
+  acl_vertex(world.xyz, n, a_albedo.rgb);
   gl_Position = u_proj * view;
 }

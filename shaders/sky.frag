@@ -1,7 +1,8 @@
 #version 330 core
-// Sky background from the world fog colour (the colour retail clears to and fogs towards):
-// exactly the fog colour at and below the horizon, a little deeper towards the zenith, and a
-// sun glow in the direction u_sun_dir (toward the sun) when it is above the horizon.
+// NON-RETAIL sky background (`render --sky gradient`; retail clears to black and draws sky
+// objects, docs/gpu.md "Sky"): exactly the fog colour at and below the horizon, a little deeper
+// towards the zenith, and a sun glow in the direction u_sun_dir (toward the sun) when it is above
+// the horizon.
 #include "lighting.glsl"
 
 in vec3 v_ray;

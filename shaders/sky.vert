@@ -1,6 +1,6 @@
 #version 330 core
-// The sky background: one full-screen triangle at the far plane; sky.frag colours each pixel
-// by its view ray.
+// The NON-RETAIL gradient sky background: one full-screen triangle at the far plane; sky.frag
+// colours each pixel by its view ray.
 uniform mat4 u_inv_view_proj;
 out vec3 v_ray;
 

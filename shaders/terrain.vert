@@ -12,7 +12,7 @@ uniform mat4 u_view;
 uniform mat4 u_proj;
 
 void main() {
-  vec4 view = u_view * vec4(a_position.xy, a_position.z - 0.01, 1.0);
-  acl_vertex(a_position, a_normal, a_albedo.rgb, -view.z);
-  gl_Position = u_proj * view;
+  vec3 drawn = vec3(a_position.xy, a_position.z - 0.01);
+  acl_vertex(drawn, a_normal, a_albedo.rgb);
+  gl_Position = u_proj * (u_view * vec4(drawn, 1.0));
 }

@@ -1,15 +1,19 @@
 // The per-vertex part every lit surface shares: light the vertex (or hand the normal on for
-// per-pixel models) and fill the varyings surface.glsl reads. v_lit and v_bytes are what the
-// transform-feedback parity tests capture.
+// per-pixel models), the fog factor of the vertex, and the varyings surface.glsl reads. v_lit,
+// v_bytes and v_fog are what the transform-feedback parity tests capture.
 out vec3 v_color;   // the colour interpolated across the triangle
 out vec3 v_lit;     // the float lit colour (light_vertex)
 out vec3 v_bytes;   // to_rgba8 of it, as floats 0..255
 out vec3 v_normal;  // for per-pixel models
 out vec3 v_world;
 out vec3 v_albedo;
-out float v_depth;  // view depth, for fog
+out float v_fog;    // the fog factor (1: no fog), interpolated as D3D interpolates vertex fog
 
-void acl_vertex(vec3 world, vec3 n, vec3 albedo, float depth) {
+uniform vec3 u_eye;  // the eye, in the coordinates of `world`
+uniform bool u_fog;  // FOGENABLE for this draw (fog_applies)
+
+// `world` is the position the vertex is drawn at (terrain: with its −0.01 z offset).
+void acl_vertex(vec3 world, vec3 n, vec3 albedo) {
   v_lit = acl_light(n, world);
   v_bytes = acl_to_bytes(v_lit);
 #ifdef ACLIGHT_TRUNCATE_BYTES
@@ -21,5 +25,5 @@ void acl_vertex(vec3 world, vec3 n, vec3 albedo, float depth) {
   v_normal = n;
   v_world = world;
   v_albedo = albedo;
-  v_depth = depth;
+  v_fog = u_fog ? acl_fog_factor(world, u_eye) : 1.0;
 }

@@ -36,7 +36,8 @@ struct Camera {
   // retail vertical field of view 67.5° (the projection of Render::SetFOV, docs/gpu.md).
   static Camera perspective_view(const TerrainScene& scene, float aspect);
   // A perspective camera at `eye` looking at `target` (AC axes, z up) with vertical field of
-  // view `fov_y_degrees` (retail: 67.5) and planes at z_near, z_far.
+  // view `fov_y_degrees` (retail: 67.5) and planes at z_near, z_far. The image's up is +z, or
+  // +y (north) when the view is within 0.8° of vertical. `eye` and `target` must differ.
   static Camera look_at(Vec3 eye, Vec3 target, float fov_y_degrees, float aspect,
                         float z_near = 0.1f, float z_far = 4000.0f);
 };

@@ -40,6 +40,13 @@ enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
 // grass, browns for dirt, greys for rock, blues for water, white for snow. Not retail textures.
 Color8 terrain_albedo(int terrain_type);
 
+// What is drawn behind the terrain (docs/gpu.md "Sky"). Retail clears the frame to black and
+// draws the sky objects of the day group over it (the sky pass, from portal assets).
+enum class SkyMode : std::uint8_t {
+  kNone,      // retail's clear colour, black, and no sky objects
+  kGradient,  // NON-RETAIL: a decorative gradient from the fog colour with a sun glow
+};
+
 struct TerrainRenderSettings {
   int width = 512;
   int height = 512;
@@ -47,8 +54,11 @@ struct TerrainRenderSettings {
   LightingModel model;
   AlbedoMode albedo = AlbedoMode::kPalette;
   UboLayout layout = UboLayout::kB;
-  bool sky = true;  // draw the sky background (else clear to the fog colour)
-  bool fog = true;  // apply the snapshot's world fog (perspective views)
+  SkyMode sky = SkyMode::kNone;
+  // The player's "Disable distance fog" option, inverted (LScape m_fFogEnabled). The device fogs
+  // when this is on, the snapshot's fog_on (FOGENABLE) is on and the camera is a perspective one
+  // (the orthographic top view is a map view, where SmartBox::DisableFogging turns fog off).
+  bool fog = true;
 };
 
 // Uploads a scene once and renders frames of it into an offscreen framebuffer.

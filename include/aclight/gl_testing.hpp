@@ -27,6 +27,13 @@ Result<CapturedLighting> capture_vertex_lighting(GlContext& context, ProgramKind
                                                  const SceneLightingUbo& ubo,
                                                  std::span<const Vec3> normals);
 
+// Runs the vertex stage of `kind` (kTerrain or kMesh, identity transforms) over `positions` with
+// `ubo` bound, fog on and the eye at `eye`, and reads back v_fog, the per-vertex fog factor.
+// Terrain vertices are drawn 0.01 below their position (zFightTerrainAdjust), and fogged there.
+Result<std::vector<float>> capture_vertex_fog(GlContext& context, ProgramKind kind,
+                                              const SceneLightingUbo& ubo, Vec3 eye,
+                                              std::span<const Vec3> positions);
+
 // Runs the interior program's vertex stage over the vertices (identity transforms, normals as
 // given) and reads back its float output v_d3d: the GPU's d3d_light_vertex. `baked` empty: the
 // material's emissive; otherwise one baked colour per vertex.

@@ -124,6 +124,13 @@ SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options =
 // Fog (spec §2.6): nullopt unless both bracketing keyframes have world_fog != 0.
 std::optional<FogState> interpolate_fog(const DayGroup& group, float t,
                                         const SkyOptions& options = {});
+// The fog the device holds at t when the player has been outdoors since before t (LScape::UseTime
+// leaves it when GetWorldFog fails; docs/sky.md "snapshot_at"): interpolate_fog where the keyframes
+// define it; otherwise (`enabled` false) the range and colour of the end keyframe of the last
+// earlier bracket that defines fog, walking back over midnight within the same group (the last tick
+// in that bracket, less its final step); the device's cached defaults (white, 0..1000) when no
+// bracket of the group defines fog.
+FogState held_fog(const DayGroup& group, float t, const SkyOptions& options = {});
 
 // Sky objects (spec §2.7): one CelestialPosition per sky object of the group, with the window,
 // the arc rotation and the replaces of the previous keyframe (lerps need the next keyframe too).

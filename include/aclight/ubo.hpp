@@ -49,13 +49,15 @@ struct SceneLightingUbo {
   std::int32_t light_count = 0;   // offset 280: active lights (Layout A's own field; B sets it too)
   std::int32_t layout = 1;  // offset 284: UboLayout, so a shader can check it was built for it
   Std140Vec4 fog_color;     // offset 288: world fog colour (bytes / 255), a = 1
-  Std140Vec4 fog_params;    // offset 304: (min, max, enabled 0/1, 0)
+  Std140Vec4 fog_params;    // offset 304: (start, end, FOGENABLE 0/1, 0)
 
-  // Per frame: make_frame_lighting(snapshot.lighting(), model), then packed per `layout`.
+  // Per frame: make_frame_lighting(snapshot.lighting(), model), then packed per `layout`; the
+  // fog enable is the snapshot's `fog_on` (the device's FOGENABLE), not `fog.enabled`.
   static SceneLightingUbo build(const AtmosphereSnapshot& snapshot, const LightingModel& model,
                                 UboLayout layout = UboLayout::kB);
   // The same from a FrameLighting already made (Layout B only needs the FrameLighting; Layout A
-  // also needs the state for the unmultiplied colour and brightness).
+  // also needs the state for the unmultiplied colour and brightness). `fog.enabled` is written
+  // as the enable.
   static SceneLightingUbo from_frame(const FrameLighting& frame, const LightingState& state,
                                      const LightingModel& model, const FogState& fog,
                                      UboLayout layout = UboLayout::kB);

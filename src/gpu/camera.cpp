@@ -108,7 +108,11 @@ Camera Camera::perspective_view(const TerrainScene& scene, float aspect) {
 Camera Camera::look_at(Vec3 eye, Vec3 target, float fov_y_degrees, float aspect, float z_near,
                        float z_far) {
   Camera c;
-  c.view = look_at_matrix(eye, target, Vec3{0.0f, 0.0f, 1.0f});
+  // z is up in the image unless the view is (nearly) vertical: then +y (north) is up, so a view
+  // straight down has north up and east right, as the top view.
+  const Vec3 f = normalize(sub(target, eye));
+  const bool vertical = std::fabs(f.z) > 0.9999f;
+  c.view = look_at_matrix(eye, target, vertical ? Vec3{0.0f, 1.0f, 0.0f} : Vec3{0.0f, 0.0f, 1.0f});
   c.eye = eye;
   c.proj = perspective_matrix(static_cast<double>(fov_y_degrees) * 0.0174532925199433, aspect,
                               z_near, z_far);

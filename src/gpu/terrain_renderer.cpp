@@ -1,9 +1,11 @@
 // TerrainRenderer: uploads a TerrainScene once, then draws frames into an offscreen framebuffer:
-// the sky background (from the fog colour), then every block with its own vertex normals, lit
-// by the shaders from a SceneLightingUbo built for this frame (issue 5).
+// cleared to black as retail clears (or the non-retail gradient sky), then every block with its
+// own vertex normals, lit by the shaders from a SceneLightingUbo built for this frame, with
+// retail's radial vertex fog (docs/gpu.md "Fog").
 #include <cstring>
 #include <map>
 
+#include "aclight/fog.hpp"
 #include "gpu/gl_internal.hpp"
 
 namespace aclight {
@@ -121,14 +123,14 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
 
   glBindFramebuffer(GL_FRAMEBUFFER, s.fb.fbo);
   glViewport(0, 0, s.fb.width, s.fb.height);
-  glClearColor(ubo.fog_color.x, ubo.fog_color.y, ubo.fog_color.z, 1.0f);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);  // retail clears the back buffer to black
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
 
   const Mat4 view_proj = settings.camera.proj * settings.camera.view;
-  if (settings.sky) {
+  if (settings.sky == SkyMode::kGradient) {
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glUseProgram(s.sky_program);
@@ -148,8 +150,11 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
   glUseProgram(prog);
   set_mat4(prog, "u_view", settings.camera.view);
   set_mat4(prog, "u_proj", settings.camera.proj);
-  glUniform1i(glGetUniformLocation(prog, "u_fog"),
-              settings.fog && settings.camera.perspective ? 1 : 0);
+  const bool fog = fog_applies(snapshot.fog_on && settings.fog, !settings.camera.perspective,
+                               /*additive_surface=*/false);
+  glUniform1i(glGetUniformLocation(prog, "u_fog"), fog ? 1 : 0);
+  const Vec3 eye = settings.camera.eye;
+  glUniform3f(glGetUniformLocation(prog, "u_eye"), eye.x, eye.y, eye.z);
   glBindVertexArray(s.vao);
   if (settings.albedo == AlbedoMode::kPalette) {
     glEnableVertexAttribArray(2);

@@ -5,6 +5,7 @@ target_sources(aclight PRIVATE
   bracket.cpp
   lighting_lerp.cpp
   fog.cpp
+  fog_factor.cpp
   sky_objects.cpp
   snapshot.cpp
   environs.cpp

@@ -89,8 +89,10 @@ Result<AtmosphereSnapshot> snapshot_at(const Region& region, const Moment& momen
   if (lighting.ambient_level < kMinAmbientLevel) lighting.ambient_level = kMinAmbientLevel;
   set_snapshot_lighting(s, raw, lighting);
 
-  if (std::optional<FogState> fog = interpolate_fog(group, t, options)) s.fog = *fog;
-  s.fog_on = s.fog.enabled;
+  // LScape::UseTime calls SetFFFogEnable(true) on every tick with the player's fog option on, and
+  // keeps the last range and colour where the keyframes define none (docs/sky.md "snapshot_at").
+  s.fog = held_fog(group, t, options);
+  s.fog_on = true;
   s.sky_objects = sky_objects(group, t, options);
   return s;
 }

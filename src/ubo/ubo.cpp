@@ -61,7 +61,11 @@ SceneLightingUbo SceneLightingUbo::from_frame(const FrameLighting& f, const Ligh
 SceneLightingUbo SceneLightingUbo::build(const AtmosphereSnapshot& snapshot,
                                          const LightingModel& model, UboLayout layout) {
   const LightingState state = snapshot.lighting();
-  return from_frame(make_frame_lighting(state, model), state, model, snapshot.fog, layout);
+  // fog_params.z is the device's FOGENABLE (fog_on), which stays on with the last range when the
+  // keyframes stop defining fog (LScape::UseTime; docs/gpu.md "Fog").
+  FogState device = snapshot.fog;
+  device.enabled = snapshot.fog_on;
+  return from_frame(make_frame_lighting(state, model), state, model, device, layout);
 }
 
 }  // namespace aclight

@@ -96,6 +96,46 @@ TEST(GlCliTests, BadArgumentsFailCleanly) {
   EXPECT_NE(run("render builtin --t 0.5 --blocks 300 -o \"" + out + "\" 2>/dev/null"), 0);
   EXPECT_NE(run("render builtin --t 0.5 --terrain /nonexistent.dat -o \"" + out + "\" 2>/dev/null"),
             0);
+  for (const char* flags :
+       {"--eye 1,2,3", "--target 1,2,3", "--eye 1,2 --target 1,2,3", "--eye 1,2,3 --target 1,2,3",
+        "--eye 1,2,x --target 0,0,0", "--eye 1,2,3 --target 0,0,0 --fov 180", "--fog maybe",
+        "--sky retail", "--sky blue"}) {
+    EXPECT_NE(
+        run(std::string("render builtin --t 0.5 ") + flags + " -o \"" + out + "\" 2>/dev/null"), 0)
+        << flags;
+  }
+}
+
+TEST(GlCliTests, EyeTargetLookStraightDownThroughRadialFog) {
+  // Flat ground of blocks 0x2030.. (x from 192·0x20 = 6144, y from 192·0x30 = 9216), seen
+  // straight down from 300 units over the middle of the 3 × 3 area at noon (Sunny: fog 150..2400,
+  // retail-terrain, white albedo). Radial fog: the corners (d ≈ 380) are darker than the centre
+  // (d = 300) by the formula, f(300) − f(380) = 80/2250 of the fogged difference; --fog off gives
+  // the noon colour (255, 232, 196) everywhere.
+  ACLIGHT_REQUIRE_GL(ctx);
+  const std::string out = std::string(ACLIGHT_TEST_TMP) + "/eye_down.png";
+  const std::string base =
+      "render builtin --terrain flat --block 0x2030 --blocks 3 --eye 6432,9504,300 --target "
+      "6432,9504,0 --size 96x96 --t 0.5 --group 0 --albedo white -o \"" +
+      out + "\"";
+  ASSERT_EQ(run(base + " --fog off"), 0);
+  auto off = read_png_rgba(out);
+  ASSERT_TRUE(off.ok()) << off.error().message;
+  for (std::size_t i = 0; i < off->rgba.size(); i += 4) {
+    ASSERT_EQ(off->rgba[i + 1], 232) << i / 4;
+    ASSERT_EQ(off->rgba[i + 2], 196) << i / 4;
+  }
+  ASSERT_EQ(run(base), 0);
+  auto on = read_png_rgba(out);
+  ASSERT_TRUE(on.ok());
+  const auto px = [&](int c, int r) {
+    return &on->rgba[(static_cast<std::size_t>(r) * 96 + c) * 4];
+  };
+  // Centre: f = (2400 − 300.01)/2250 = 0.93334; blue 196·f + 220·(1 − f) = 197.6.
+  EXPECT_NEAR(px(48, 48)[2], 197.6, 1.0);
+  // The fog colour's green 200 is below 232: greener at the centre than at a corner.
+  EXPECT_GT(px(48, 48)[1], px(0, 0)[1]);
+  EXPECT_EQ(px(0, 0)[1], px(95, 95)[1]);  // symmetric about the centre
 }
 #endif
 

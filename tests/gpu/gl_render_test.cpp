@@ -63,7 +63,7 @@ TEST(GlRenderTests, MultiBlockTopViewMatchesCpu) {
       Camera::top(-1.5f, ext + 1.5f, -1.5f, ext + 1.5f, scene.bounds.min.z, scene.bounds.max.z);
   settings.model = LightingModel::preset(LightingModelKind::kRetailTerrain);
   settings.albedo = AlbedoMode::kWhite;
-  settings.sky = false;
+  settings.sky = SkyMode::kNone;
   const AtmosphereSnapshot snap = low_sun_snapshot();
   auto img = render_terrain(*ctx, scene, snap, settings);
   ASSERT_TRUE(img.ok()) << img.error().message;
@@ -107,10 +107,9 @@ TEST(GlRenderTests, MultiBlockTopViewMatchesCpu) {
       const int col = gx * 8, row = kPx - 1 - gy * 8;
       const Sample s = pixel(*img, col, row);
       const bool outer = gx == 0 || gy == 0 || gx == 24 || gy == 24;
-      const Color8 fog = snap.fog.color;
-      if (outer && s.rgb[0] == fog.r && s.rgb[1] == fog.g && s.rgb[2] == fog.b) {
+      if (outer && s.rgb[0] == 0 && s.rgb[1] == 0 && s.rgb[2] == 0) {
         ++boundary_skipped;  // the pixel centre is on the terrain's outer edge: the fill rule
-        continue;            // may leave it to the clear colour
+        continue;            // may leave it to the clear colour (black)
       }
       int best = 256;
       for (const Rgba8& c : candidates) {

@@ -48,5 +48,41 @@ TEST(Fog, AnyNonZeroFlagEnables) {
   EXPECT_TRUE(interpolate_fog(g, 0.5f));
 }
 
+// held_fog: the device keeps the last range and colour (LScape::UseTime when GetWorldFog fails).
+// The expected values are the end keyframe of the last earlier bracket with both flags, read off
+// the Sunny table.
+TEST(HeldFog, KeepsTheLastDefinedBracketsEnd) {
+  DayGroup g = sunny_group();
+  g.sky_times[5].world_fog = 0;  // brackets 0.27 → 0.61 and 0.61 → 0.611 define no fog
+  for (float t : {0.5f, 0.6105f}) {
+    const FogState f = held_fog(g, t);
+    EXPECT_FALSE(f.enabled) << t;
+    EXPECT_EQ(f.min, 150.0f) << t;  // key 4 (0.27), the end of bracket 0.21 → 0.27
+    EXPECT_EQ(f.max, 2400.0f) << t;
+    EXPECT_EQ(f.color, (Color8{195, 200, 220, 255})) << t;
+  }
+  // Where the keyframes define fog it is interpolate_fog's value.
+  EXPECT_EQ(held_fog(g, 0.25f), *interpolate_fog(g, 0.25f));
+}
+
+TEST(HeldFog, WalksBackOverMidnight) {
+  DayGroup g = sunny_group();
+  g.sky_times[1].world_fog = 0;  // brackets 0 → 0.02 and 0.02 → 0.16 define no fog
+  const FogState f = held_fog(g, 0.01f);
+  EXPECT_FALSE(f.enabled);
+  // The bracket 0.999 → key 0 of the day before ends on key 0: 0..400, (23, 23, 40).
+  EXPECT_EQ(f.min, 0.0f);
+  EXPECT_EQ(f.max, 400.0f);
+  EXPECT_EQ(f.color, (Color8{23, 23, 40, 255}));
+}
+
+TEST(HeldFog, DeviceDefaultsWhenNoBracketDefinesFog) {
+  DayGroup g = sunny_group();
+  for (std::size_t i = 1; i < g.sky_times.size(); ++i) g.sky_times[i].world_fog = 0;
+  const FogState f = held_fog(g, 0.5f);
+  EXPECT_EQ(f, (FogState{false, 0.0f, 1000.0f, Color8{255, 255, 255, 255}}));
+  EXPECT_EQ(held_fog(DayGroup{}, 0.5f), f);
+}
+
 }  // namespace
 }  // namespace aclight

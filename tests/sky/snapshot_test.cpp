@@ -90,8 +90,11 @@ TEST(SkyStateProvider, MinimumAppliedNoOverride) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->amb_bright, 0.2f);
   EXPECT_EQ(r->ambient_level_raw, 0.05f);
+  // The keyframes define no fog, yet the tick turned FOGENABLE on (LScape::UseTime): the device
+  // keeps its cached defaults, white 0..1000.
   EXPECT_FALSE(r->fog.enabled);
-  EXPECT_FALSE(r->fog_on);
+  EXPECT_TRUE(r->fog_on);
+  EXPECT_EQ(r->fog, (FogState{false, 0.0f, 1000.0f, Color8{255, 255, 255, 255}}));
 }
 
 TEST(SkyStateProvider, Errors) {

@@ -18,6 +18,7 @@ AtmosphereSnapshot noonish(float amb_bright) {
   s.dir_bright = std::sqrt(0.3f * 0.3f + 0.4f * 0.4f + 0.8f * 0.8f);
   s.dir_color_raw = Color8{255, 240, 200, 255};
   s.fog = FogState{true, 10.0f, 400.0f, Color8{23, 23, 40, 255}};
+  s.fog_on = true;
   return s;
 }
 
@@ -86,6 +87,16 @@ TEST(SceneLightingUboTests, LayoutBPacksTheFrame) {
   EXPECT_EQ(u.fog_color.z, static_cast<float>(40.0 * static_cast<double>(kByteToFloat)));
   // Nothing but the sun is active.
   for (int i = 1; i < kMaxLights; ++i) EXPECT_EQ(u.lights[i], SceneLight{});
+  // The enable is FOGENABLE (fog_on): on with the held range when the keyframes define no fog,
+  // off when the player's option (or no tick yet) leaves it off.
+  AtmosphereSnapshot held = snap;
+  held.fog.enabled = false;
+  EXPECT_EQ(SceneLightingUbo::build(held, model).fog_params,
+            (Std140Vec4{10.0f, 400.0f, 1.0f, 0.0f}));
+  held.fog.enabled = true;
+  held.fog_on = false;
+  EXPECT_EQ(SceneLightingUbo::build(held, model).fog_params,
+            (Std140Vec4{10.0f, 400.0f, 0.0f, 0.0f}));
   // The same as make_frame_lighting's constants.
   const FrameLighting f = make_frame_lighting(snap.lighting(), model);
   EXPECT_EQ(u.cell_ambient.x, f.ambient_rgb.x);

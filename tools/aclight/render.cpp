@@ -22,6 +22,9 @@ struct RenderArgs {
   std::string model = "retail-terrain";
   std::string compare;
   std::string albedo = "palette";
+  CameraArgs camera;
+  std::string fog = "on";
+  std::string sky = "none";
   std::string output;
 };
 
@@ -42,6 +45,14 @@ int run(const RenderArgs& a) {
   }
   if (a.view != "top" && a.view != "perspective")
     return fail("--view: top or perspective, got \"" + a.view + "\"");
+  if (a.fog != "on" && a.fog != "off") return fail("--fog: on or off, got \"" + a.fog + "\"");
+  if (a.sky == "retail") {
+    return fail(
+        "--sky retail: the sky pass (sky objects from portal assets) is not drawn yet; use none "
+        "(retail's black clear) or gradient (non-retail)");
+  }
+  if (a.sky != "none" && a.sky != "gradient")
+    return fail("--sky: retail, none or gradient, got \"" + a.sky + "\"");
   if (a.albedo != "palette" && a.albedo != "white")
     return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
   std::pair<int, int> size = a.view == "top" ? std::make_pair(768, 768) : std::make_pair(1280, 720);
@@ -58,9 +69,17 @@ int run(const RenderArgs& a) {
   TerrainRenderSettings settings;
   settings.width = size.first;
   settings.height = size.second;
-  settings.camera = a.view == "top"
-                        ? Camera::top(*scene)
-                        : Camera::perspective_view(*scene, float(size.first) / float(size.second));
+  const float aspect = float(size.first) / float(size.second);
+  auto camera = make_camera(a.camera, *scene, aspect);
+  if (!camera) return fail(camera.error());
+  if (*camera) {
+    settings.camera = **camera;
+  } else {
+    settings.camera =
+        a.view == "top" ? Camera::top(*scene) : Camera::perspective_view(*scene, aspect);
+  }
+  settings.fog = a.fog == "on";
+  settings.sky = a.sky == "gradient" ? SkyMode::kGradient : SkyMode::kNone;
   settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
   settings.model = *model;
   auto renderer = TerrainRenderer::create(**ctx, *scene, size.first, size.second);
@@ -93,6 +112,13 @@ CommandRegistrar reg{
       app.add_option("--model", a->model, "lighting model")->capture_default_str();
       app.add_option("--compare", a->compare, "a second model, rendered beside the first");
       app.add_option("--albedo", a->albedo, "palette or white")->capture_default_str();
+      add_camera_options(app, a->camera);
+      app.add_option("--fog", a->fog, "on, or off (the player's \"Disable distance fog\" option)")
+          ->capture_default_str();
+      app.add_option("--sky", a->sky,
+                     "none (retail's black clear, no sky objects), gradient (NON-RETAIL "
+                     "background), retail (the sky pass; not drawn yet)")
+          ->capture_default_str();
       app.add_option("-o,--output", a->output, "output PNG")->required();
       return [a] { return run(*a); };
     }};

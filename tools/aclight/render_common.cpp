@@ -3,6 +3,7 @@
 
 #include "render_common.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "aclight/dat.hpp"
@@ -21,7 +22,32 @@ void add_terrain_options(CLI::App& app, TerrainArgs& args) {
                  "landblocks per side (default 4 for builtin, 2 for a dat)");
 }
 
+void add_camera_options(CLI::App& app, CameraArgs& args) {
+  app.add_option("--eye", args.eye, "camera position X,Y,Z (AC world units, z up)");
+  app.add_option("--target", args.target, "point looked at X,Y,Z (AC world units)");
+  app.add_option("--fov", args.fov, "vertical field of view in degrees")->capture_default_str();
+}
+
 inline namespace ACLIGHT_FILE_LOCAL {
+
+Result<Vec3> parse_vec3(const std::string& flag, const std::string& text) {
+  Vec3 v;
+  float* out[3] = {&v.x, &v.y, &v.z};
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((i < 2) != (comma != std::string::npos)) break;
+    const std::string part = text.substr(start, i < 2 ? comma - start : std::string::npos);
+    char* end = nullptr;
+    const float f = std::strtof(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(f)) break;
+    *out[i] = f;
+    if (i == 2) return v;
+    start = comma + 1;
+  }
+  return Error{ErrorCode::kParse,
+               flag + ": expected X,Y,Z (three finite numbers), got \"" + text + "\""};
+}
 
 Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
   TerrainArea area = builtin_terrain_area();
@@ -68,6 +94,24 @@ Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs&
     }
   }
   return make_terrain_scene(blocks, region.land_defs.land_height_table);
+}
+
+Result<std::optional<Camera>> make_camera(const CameraArgs& args, const TerrainScene& scene,
+                                          float aspect) {
+  if (args.eye.empty() && args.target.empty()) return std::optional<Camera>{};
+  if (args.eye.empty() || args.target.empty())
+    return Error{ErrorCode::kBadValue, "--eye and --target go together"};
+  ACLIGHT_TRY_ASSIGN(Vec3 eye, parse_vec3("--eye", args.eye));
+  ACLIGHT_TRY_ASSIGN(Vec3 target, parse_vec3("--target", args.target));
+  if (eye == target) return Error{ErrorCode::kBadValue, "--eye and --target are the same point"};
+  if (!(args.fov > 0.0 && args.fov < 180.0))
+    return Error{ErrorCode::kBadValue, "--fov: expected degrees in (0, 180)"};
+  // Scene coordinates: world x, y less the scene origin (exact for block corners), z as is.
+  eye.x -= scene.origin_x;
+  eye.y -= scene.origin_y;
+  target.x -= scene.origin_x;
+  target.y -= scene.origin_y;
+  return std::optional<Camera>{Camera::look_at(eye, target, static_cast<float>(args.fov), aspect)};
 }
 
 Result<std::pair<int, int>> parse_size(const std::string& text) {

@@ -22,6 +22,19 @@ struct TerrainArgs {
 };
 
 void add_terrain_options(CLI::App& app, TerrainArgs& args);
+
+// --eye X,Y,Z --target X,Y,Z --fov DEG (DESIGN.md "Camera and drawing flags"): AC world units,
+// z up, vertical field of view (retail 67.5°).
+struct CameraArgs {
+  std::string eye, target;
+  double fov = 67.5;
+};
+void add_camera_options(CLI::App& app, CameraArgs& args);
+// The perspective camera the arguments place, in the scene's coordinates (world minus the scene
+// origin); nullopt when neither --eye nor --target is given. Errors: only one of them, a bad
+// triple, equal points, a field of view outside (0, 180).
+Result<std::optional<Camera>> make_camera(const CameraArgs& args, const TerrainScene& scene,
+                                          float aspect);
 // The landblocks the arguments name and their scene (height table: terrain_height_table for
 // builtin/flat, the region's own table for a cell dat, as retail uses it).
 Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args);
