@@ -1,0 +1,4 @@
+# What retail draws and in which order, on the CPU (docs/gpu.md): the sky pass state and the
+# terrain LOD ring.
+target_sources(aclight PRIVATE
+  sky_pass.cpp)

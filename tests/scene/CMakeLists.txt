@@ -1,0 +1,2 @@
+file(GLOB ACLIGHT_SCENE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+aclight_add_test(test_scene ${ACLIGHT_SCENE_TESTS})
