@@ -15,6 +15,7 @@
 #include "aclight/landblock.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/result.hpp"
+#include "aclight/scene_lod.hpp"
 #include "aclight/sky.hpp"
 #include "aclight/terrain.hpp"
 #include "aclight/ubo.hpp"
@@ -30,10 +31,19 @@ struct TerrainScene {
   // positions are uploaded relative to it (small numbers, exact in float).
   float origin_x = 0.0f, origin_y = 0.0f;
   Bounds3 bounds;  // scene-relative, over every vertex
+  LodMode lod = LodMode::kFull;
+  int viewer_block_x = -1, viewer_block_y = -1;  // kRetail: the block the rings centre on
 };
 // Full-resolution blocks (poly size 1) for each landblock, with `height_table`.
 TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
                                 std::span<const float, 256> height_table);
+// Each landblock generated as retail generates it for a viewer in block (vx, vy)
+// (lod_orient: the LOD rings with TransAdjust seams, each block lit from its own, coarse, normals),
+// or at full resolution under LodMode::kFull. Under kRetail, blocks outside the 11 × 11 window
+// are left out, as retail has them unloaded.
+TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                std::span<const float, 256> height_table, LodMode mode,
+                                int viewer_block_x, int viewer_block_y);
 
 enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
 // A flat albedo per terrain type (bits 2–6 of the terrain word; docs/terrain.md): greens for

@@ -1,6 +1,7 @@
 // Whole-world relight (`aclight relight-world`, issue 6, docs/relight-world.md): every landblock
 // of a cell dat (or of the synthetic world) read, decoded, built into retail geometry with vertex
-// normals (terrain.hpp, poly size 1), and lit with one FrameLighting, with the time of each stage.
+// normals (terrain.hpp: poly size 1, or the retail LOD rings around a viewer block), and lit
+// with one FrameLighting, with the time of each stage.
 #pragma once
 
 #include <cstdint>
@@ -38,6 +39,13 @@ struct RelightWorldOptions {
   int extra_relight_passes = 0;
   LightingModel model = LightingModel::preset(LightingModelKind::kRetailTerrain);
   WorldProgress progress;  // may be empty
+  // Terrain LOD (docs/relight-world.md "LOD"). false: every block at poly size 1, as the viewer
+  // block. true: each block generated as LScape generates it for a viewer in block
+  // (viewer_block_x, viewer_block_y): get_block_orient of its offset, TransAdjust seams, and lit
+  // from its own coarse normals; blocks beyond the 11 × 11 window (unloaded in retail) as its
+  // outermost ring, poly size 8.
+  bool lod_retail = false;
+  int viewer_block_x = 0, viewer_block_y = 0;
 };
 
 struct WorldStage {
@@ -50,9 +58,15 @@ inline constexpr int kWorldVerticesPerBlock = kLandblockVertices;  // 81, poly s
 
 struct WorldLighting {
   std::vector<std::uint32_t> block_ids;  // ascending, 0xXXYYFFFF
-  std::vector<Rgba8> colors;             // 81 per block, vertex v = 9·x + y, in block_ids order
-  std::vector<WorldStage> stages;        // "relight" is the first pass, right after geometry
-  std::vector<double> relight_passes;    // seconds of every relight pass, the first included
+  // Per block, in block_ids order: svc² colours (svc = 8 / poly size + 1; 81 at poly size 1),
+  // vertex v = x·svc + y, starting at first_vertex[i] (first_vertex has one entry more).
+  std::vector<Rgba8> colors;
+  std::vector<std::uint8_t> poly_sizes;
+  std::vector<std::size_t> first_vertex;
+  bool lod_retail = false;
+  int viewer_block_x = 0, viewer_block_y = 0;
+  std::vector<WorldStage> stages;      // "relight" is the first pass, right after geometry
+  std::vector<double> relight_passes;  // seconds of every relight pass, the first included
   float t = 0.0f;
   int day_group = 0;
   LightingModelKind model = LightingModelKind::kRetailTerrain;
@@ -64,8 +78,9 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
                                     const AtmosphereSnapshot& snapshot,
                                     const RelightWorldOptions& options = {});
 
-// Writes the colours in the layout of docs/relight-world.md through a temporary file renamed
-// into place. Returns the number of bytes written.
+// Writes the colours in the layout of docs/relight-world.md (version 1 with every block at poly
+// size 1, version 2 with the LOD) through a temporary file renamed into place. Returns the number
+// of bytes written.
 Result<std::uint64_t> write_world_lighting(const std::string& path, const WorldLighting& world);
 
 }  // namespace aclight

@@ -1,5 +1,5 @@
-// TerrainScene (several landblocks, each with its own retail vertex normals) and the terrain
-// albedo palette.
+// TerrainScene (several landblocks, each generated at its LOD with its own retail vertex normals)
+// and the terrain albedo palette.
 #include <algorithm>
 #include <limits>
 
@@ -9,20 +9,34 @@ namespace aclight {
 
 TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
                                 std::span<const float, 256> height_table) {
+  return make_terrain_scene(blocks, height_table, LodMode::kFull, -1, -1);
+}
+
+TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                std::span<const float, 256> height_table, LodMode mode,
+                                int viewer_block_x, int viewer_block_y) {
   TerrainScene s;
-  if (blocks.empty()) return s;
-  int min_bx = 255, min_by = 255;
+  s.lod = mode;
+  s.viewer_block_x = viewer_block_x;
+  s.viewer_block_y = viewer_block_y;
+  std::vector<std::pair<const Landblock*, BlockOrient>> kept;
   for (const Landblock& b : blocks) {
-    min_bx = std::min(min_bx, b.block_x());
-    min_by = std::min(min_by, b.block_y());
+    if (auto o = lod_orient(mode, viewer_block_x, viewer_block_y, b.block_x(), b.block_y()))
+      kept.emplace_back(&b, *o);
+  }
+  if (kept.empty()) return s;
+  int min_bx = 255, min_by = 255;
+  for (const auto& [b, o] : kept) {
+    min_bx = std::min(min_bx, b->block_x());
+    min_by = std::min(min_by, b->block_y());
   }
   s.origin_x = static_cast<float>(min_bx) * kBlockLength;
   s.origin_y = static_cast<float>(min_by) * kBlockLength;
   constexpr float kInf = std::numeric_limits<float>::infinity();
   s.bounds.min = Vec3{kInf, kInf, kInf};
   s.bounds.max = Vec3{-kInf, -kInf, -kInf};
-  for (const Landblock& b : blocks) {
-    TerrainBlock t = build_terrain_block(b, height_table);
+  for (const auto& [b, o] : kept) {
+    TerrainBlock t = build_terrain_block(*b, height_table, o.poly_size, o.trans_dir);
     const float ox = t.origin_x() - s.origin_x, oy = t.origin_y() - s.origin_y;
     for (const Vec3& p : t.positions) {
       s.bounds.min = Vec3{std::min(s.bounds.min.x, ox + p.x), std::min(s.bounds.min.y, oy + p.y),

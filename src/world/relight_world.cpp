@@ -3,8 +3,9 @@
 //   read      the 252-byte records from the cell dat (or "generate": synthetic_landblock, encoded
 //             as the dat would hold it, so both sources decode the same bytes)
 //   decode    decode_landblock (ac-formats §4.2)
-//   geometry  build_terrain_block at poly size 1 (spec retail-behaviour §4.4–§4.9 steps 1–2);
-//             only the vertex normals are kept, in one array of 81 per block
+//   geometry  build_terrain_block at poly size 1, or at the LOD of the block's ring around the
+//             viewer block (spec retail-behaviour §4.3–§4.9 steps 1–2); only the vertex normals
+//             are kept, in one array (81 per block at poly size 1)
 //   relight   one make_frame_lighting, then light_vertices over every normal into bytes
 //             (spec §4.9 step 4, §4.10 item 3)
 #include <algorithm>
@@ -140,7 +141,26 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
   records.shrink_to_fit();
 
   // ---- geometry ----
-  std::vector<Vec3> normals(n * kWorldVerticesPerBlock);
+  // LScape::get_block_orient of each block's offset from the viewer (beyond the window: the
+  // outermost ring's poly size 8, which block_orient gives every d > 4).
+  std::vector<BlockOrient> orient(n);
+  world.poly_sizes.resize(n);
+  world.first_vertex.resize(n + 1);
+  world.lod_retail = options.lod_retail;
+  world.viewer_block_x = options.viewer_block_x;
+  world.viewer_block_y = options.viewer_block_y;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (options.lod_retail) {
+      const int bx = static_cast<int>(world.block_ids[i] >> 24);
+      const int by = static_cast<int>((world.block_ids[i] >> 16) & 0xFF);
+      orient[i] = block_orient(bx - options.viewer_block_x, by - options.viewer_block_y);
+    }
+    const int svc = 8 / orient[i].poly_size + 1;
+    world.poly_sizes[i] = static_cast<std::uint8_t>(orient[i].poly_size);
+    world.first_vertex[i + 1] = world.first_vertex[i] + static_cast<std::size_t>(svc * svc);
+  }
+  const std::size_t vertex_count = world.first_vertex[n];
+  std::vector<Vec3> normals(vertex_count);
   const std::span<const float, 256> heights{region.land_defs.land_height_table};
   start = Clock::now();
   detail::parallel_chunks(
@@ -148,19 +168,19 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
       [&](std::size_t b, std::size_t e) {
         TerrainBlock tb;  // reused: after the first block the chunk allocates nothing
         for (std::size_t i = b; i < e; ++i) {
-          build_terrain_block(tb, landblocks[i], heights, 1);
+          build_terrain_block(tb, landblocks[i], heights, orient[i].poly_size, orient[i].trans_dir);
           std::copy(tb.vertex_normals.begin(), tb.vertex_normals.end(),
-                    normals.begin() + static_cast<std::ptrdiff_t>(i * kWorldVerticesPerBlock));
+                    normals.begin() + static_cast<std::ptrdiff_t>(world.first_vertex[i]));
         }
       },
       report("geometry", n));
   // At least: the landblock in, the 81 normals out (positions, planes and triangles are
   // temporaries that stay in cache).
-  world.stages.push_back({"geometry", seconds_since(start),
-                          n * (sizeof(Landblock) + kWorldVerticesPerBlock * sizeof(Vec3))});
+  world.stages.push_back(
+      {"geometry", seconds_since(start), n * sizeof(Landblock) + vertex_count * sizeof(Vec3)});
 
   // ---- relight ----
-  world.colors.resize(n * kWorldVerticesPerBlock);
+  world.colors.resize(vertex_count);
   if (options.progress) options.progress("relight", 0, n);
   for (int pass = 0; pass <= std::max(0, options.extra_relight_passes); ++pass) {
     start = Clock::now();
@@ -169,8 +189,8 @@ Result<WorldLighting> relight_world(const WorldSource& source, const Region& reg
                    BatchOptions{threads});
     world.relight_passes.push_back(seconds_since(start));
   }
-  world.stages.push_back({"relight", world.relight_passes.front(),
-                          n * kWorldVerticesPerBlock * (sizeof(Vec3) + sizeof(Rgba8))});
+  world.stages.push_back(
+      {"relight", world.relight_passes.front(), vertex_count * (sizeof(Vec3) + sizeof(Rgba8))});
   if (options.progress) options.progress("relight", n, n);
   return world;
 }

@@ -99,11 +99,38 @@ TEST(GlCliTests, BadArgumentsFailCleanly) {
   for (const char* flags :
        {"--eye 1,2,3", "--target 1,2,3", "--eye 1,2 --target 1,2,3", "--eye 1,2,3 --target 1,2,3",
         "--eye 1,2,x --target 0,0,0", "--eye 1,2,3 --target 0,0,0 --fov 180", "--fog maybe",
-        "--sky retail", "--sky blue"}) {
+        "--sky retail", "--sky blue", "--lod some", "--eye 99999,0,10 --target 0,0,0",
+        "--block 0x5050 --blocks 2 --eye 100,100,10 --target 0,0,0"}) {
     EXPECT_NE(
         run(std::string("render builtin --t 0.5 ") + flags + " -o \"" + out + "\" 2>/dev/null"), 0)
         << flags;
   }
+}
+
+TEST(GlCliTests, LodRetailDiffersFromFull) {
+  // 11 × 11 builtin blocks around 0x5555: the rings coarsen the outer blocks (other slopes, other
+  // colours); full resolution is the old picture.
+  ACLIGHT_REQUIRE_GL(ctx);
+  const std::string a = std::string(ACLIGHT_TEST_TMP) + "/lod_retail.png";
+  const std::string b = std::string(ACLIGHT_TEST_TMP) + "/lod_full.png";
+  const std::string base =
+      "render builtin --block 0x5050 --blocks 11 --size 176x176 --t 0.3 --group 0 -o ";
+  ASSERT_EQ(run(base + "\"" + a + "\" --lod retail"), 0);
+  ASSERT_EQ(run(base + "\"" + b + "\" --lod full"), 0);
+  auto ia = read_png_rgba(a), ib = read_png_rgba(b);
+  ASSERT_TRUE(ia.ok() && ib.ok());
+  long differ = 0;
+  for (std::size_t i = 0; i < ia->rgba.size(); ++i) differ += ia->rgba[i] != ib->rgba[i];
+  EXPECT_GT(differ, 1000);
+  // The viewer's own block (the centre, 16 × 16 pixels) is the same in both.
+  long centre = 0;
+  for (int r = 81; r < 95; ++r)
+    for (int c = 81; c < 95; ++c)
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t i = (static_cast<std::size_t>(r) * 176 + c) * 4 + k;
+        centre += ia->rgba[i] != ib->rgba[i];
+      }
+  EXPECT_EQ(centre, 0);
 }
 
 TEST(GlCliTests, EyeTargetLookStraightDownThroughRadialFog) {

@@ -142,6 +142,26 @@ TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
   EXPECT_EQ(run("relight-world builtin --t 0.5").code, 2);  // no CELL.dat and no --synthetic
   EXPECT_EQ(run("relight-world " + (dir / "missing.dat").string() + " builtin --t 0.5").code, 1);
   EXPECT_NE(run("relight-world --synthetic builtin").code, 0);  // no moment
+
+  // --lod retail around block 0x0202 of a 12 × 12 world (blocks 0..11): d ≤ 1 covers x, y in
+  // 1..3, 9 blocks of 81 vertices; d = 2 the rest of 0..4, 25 − 9 = 16 of 25; d = 3..4 the rest of
+  // 0..6, 49 − 25 = 24 of 9; the other 144 − 49 = 95 are poly 8, 4 vertices each:
+  // 729 + 400 + 216 + 380 = 1725 vertices.
+  r =
+      run("relight-world --synthetic builtin --t 0.5 --size 12 --probe-mib 4 --repeats 0 --lod "
+          "retail --viewer 0x0202 --json -o " +
+              out,
+          true);
+  ASSERT_EQ(r.code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["lod"], "retail");
+  EXPECT_EQ(j["viewer_block"], "0x0202");
+  EXPECT_EQ(j["vertices"], 1725);
+  // Version 2: 36-byte header, per block id + poly size + colours.
+  EXPECT_EQ(fs::file_size(out), 36u + 144 * 8 + 1725 * 4);
+  EXPECT_EQ(run("relight-world --synthetic builtin --t 0.5 --lod retail").code, 2);  // no viewer
+  EXPECT_EQ(run("relight-world --synthetic builtin --t 0.5 --viewer 0x0101").code, 2);
+  EXPECT_EQ(run("relight-world --synthetic builtin --t 0.5 --lod half").code, 2);
   fs::remove_all(dir);
 }
 

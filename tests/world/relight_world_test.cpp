@@ -159,6 +159,58 @@ TEST_F(RelightWorldTest, SyntheticWorldMatchesPerBlockGeometryAndThreadCountsAgr
   EXPECT_TRUE(darker);
 }
 
+TEST_F(RelightWorldTest, LodRetailLightsEachBlockFromItsRingsGeometry) {
+  // A 7 × 7 synthetic world, viewer in block (3, 3): offsets −3..3, so rings 1, 2 and 4 appear.
+  WorldSource src;
+  src.synthetic = true;
+  src.blocks_x = src.blocks_y = 7;
+  RelightWorldOptions opt;
+  opt.threads = 2;
+  opt.lod_retail = true;
+  opt.viewer_block_x = 3;
+  opt.viewer_block_y = 3;
+  auto w = relight_world(src, region_, noon_, opt);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  ASSERT_EQ(w->block_ids.size(), 49u);
+  ASSERT_EQ(w->first_vertex.size(), 50u);
+  const FrameLighting frame = make_frame_lighting(
+      noon_.lighting(), LightingModel::preset(LightingModelKind::kRetailTerrain));
+  const std::span<const float, 256> table{region_.land_defs.land_height_table};
+  std::size_t expect_total = 0;
+  for (std::size_t i = 0; i < 49; ++i) {
+    const int bx = static_cast<int>(w->block_ids[i] >> 24);
+    const int by = static_cast<int>((w->block_ids[i] >> 16) & 0xFF);
+    const int d = std::max(std::abs(bx - 3), std::abs(by - 3));
+    const int want = d <= 1 ? 1 : d == 2 ? 2 : 4;
+    ASSERT_EQ(w->poly_sizes[i], want) << bx << "," << by;
+    const BlockOrient o = block_orient(bx - 3, by - 3);
+    const TerrainBlock tb =
+        build_terrain_block(synthetic_landblock(bx, by), table, o.poly_size, o.trans_dir);
+    ASSERT_EQ(w->first_vertex[i + 1] - w->first_vertex[i], tb.vertex_normals.size());
+    for (std::size_t v = 0; v < tb.vertex_normals.size(); ++v) {
+      EXPECT_EQ(w->colors[w->first_vertex[i] + v],
+                to_rgba8(light_vertex(frame, tb.vertex_normals[v])))
+          << bx << "," << by << " vertex " << v;
+    }
+    const int svc = 8 / want + 1;
+    expect_total += static_cast<std::size_t>(svc * svc);
+  }
+  // 9 × 81 + 16 × 25 + 24 × 9.
+  EXPECT_EQ(expect_total, 9u * 81 + 16 * 25 + 24 * 9);
+  EXPECT_EQ(w->colors.size(), expect_total);
+  // The file: version 2, variable vertex count (0), the viewer block after the header.
+  auto written = write_world_lighting(path("lod.bin"), *w);
+  ASSERT_TRUE(written.ok()) << written.error().message;
+  const auto b = read_file(path("lod.bin"));
+  ASSERT_EQ(b.size(), 36u + 49 * 8 + expect_total * 4);
+  EXPECT_EQ(u32_at(b, 4), 2u);
+  EXPECT_EQ(u32_at(b, 12), 0u);
+  EXPECT_EQ(u32_at(b, 32), 0x0303u);
+  EXPECT_EQ(u32_at(b, 36), 0x0000FFFFu);  // block (0, 0), d = 3: poly size 4
+  EXPECT_EQ(u32_at(b, 40), 4u);
+  EXPECT_EQ(u32_at(b, 36 + 8 + 9 * 4), 0x0001FFFFu);
+}
+
 TEST_F(RelightWorldTest, BadRecordIsAnErrorNamingTheBlock) {
   DatWriter writer(DatWriterOptions{256, 2});
   writer.add(landblock_id(1, 2), std::vector<std::uint8_t>(100, 0));  // 252 bytes expected

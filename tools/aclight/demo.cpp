@@ -69,6 +69,7 @@ int run_demo(const std::string& out_dir) {
 
   // 1. Contact sheet: top views, rows = models, columns = times.
   TerrainArgs small;
+  small.lod = "full";  // the lighting of every block at full resolution, for comparison
   auto scene = load_terrain_scene(*region, small);
   if (!scene) return fail(scene.error());
   constexpr int kTile = 320;
@@ -104,6 +105,7 @@ int run_demo(const std::string& out_dir) {
   // 2. Perspective at noon, and retail beside legacy at dusk, over a larger area.
   TerrainArgs big;
   big.blocks = 12;
+  big.lod = "full";
   auto wide = load_terrain_scene(*region, big);
   if (!wide) return fail(wide.error());
   constexpr int kW = 1280, kH = 720;

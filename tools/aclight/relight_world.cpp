@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -37,6 +38,8 @@ struct Args {
   int probe_mib = 256;
   int repeats = 5;
   bool json = false;
+  std::string lod = "full";
+  std::string viewer;  // 0xXXYY, with --lod retail
 };
 
 using aclight::cli::median;
@@ -89,6 +92,20 @@ int run(const Args& args) {
   auto model = aclight::LightingModel::from_name(args.model);
   if (!model) return fail("--model: unknown model '" + args.model + "'");
 
+  if (args.lod != "full" && args.lod != "retail")
+    return aclight::cli::fail_usage("--lod: retail or full, got \"" + args.lod + "\"");
+  int viewer_x = 0, viewer_y = 0;
+  if (args.lod == "retail") {
+    char* end = nullptr;
+    const unsigned long v = std::strtoul(args.viewer.c_str(), &end, 16);
+    if (args.viewer.empty() || *end != '\0' || v > 0xFFFF || (v >> 8) > 254 || (v & 0xFF) > 254)
+      return aclight::cli::fail_usage("--lod retail needs --viewer 0xXXYY (the viewer's block)");
+    viewer_x = static_cast<int>(v >> 8);
+    viewer_y = static_cast<int>(v & 0xFF);
+  } else if (!args.viewer.empty()) {
+    return aclight::cli::fail_usage("--viewer goes with --lod retail");
+  }
+
   aclight::WorldSource source;
   source.synthetic = args.synthetic;
   source.seed = args.seed;
@@ -101,6 +118,9 @@ int run(const Args& args) {
   options.threads = args.threads;
   options.model = *model;
   options.extra_relight_passes = args.repeats;
+  options.lod_retail = args.lod == "retail";
+  options.viewer_block_x = viewer_x;
+  options.viewer_block_y = viewer_y;
   options.progress = [&bar](std::string_view s, std::size_t d, std::size_t t) {
     bar.update(s, d, t);
   };
@@ -153,6 +173,12 @@ int run(const Args& args) {
     j["t"] = world->t;
     j["day_group"] = world->day_group;
     j["model"] = std::string(model->name());
+    j["lod"] = args.lod;
+    if (args.lod == "retail") {
+      char vb[8];
+      std::snprintf(vb, sizeof vb, "0x%02X%02X", viewer_x, viewer_y);
+      j["viewer_block"] = vb;
+    }
     j["bandwidth_bytes_per_second"] = bandwidth;
     j["probe_bytes"] = 2 * (static_cast<std::uint64_t>(args.probe_mib) << 20);
     nlohmann::json stages = nlohmann::json::array();
@@ -228,6 +254,11 @@ aclight::cli::CommandRegistrar reg{
                      "relight passes after the first, timed as light ticks (default 5)")
           ->check(CLI::Range(0, 1000));
       app.add_flag("--json", args->json, "print one JSON object");
+      app.add_option("--lod", args->lod,
+                     "full (every block at full resolution) or retail (the LOD rings around "
+                     "--viewer)")
+          ->capture_default_str();
+      app.add_option("--viewer", args->viewer, "the viewer's block 0xXXYY (with --lod retail)");
       return aclight::cli::Runner{[args] { return run(*args); }};
     }};
 

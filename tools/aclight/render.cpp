@@ -61,7 +61,13 @@ int run(const RenderArgs& a) {
     if (!s) return fail(s.error());
     size = *s;
   }
-  auto scene = load_terrain_scene(*region, a.terrain);
+  std::optional<std::pair<int, int>> viewer;
+  if (auto eye = eye_point(a.camera)) {
+    viewer = block_of(eye->x, eye->y);
+    if (!viewer && a.terrain.lod == "retail")
+      return fail("--lod retail: the --eye point lies outside the 255 x 255 landblock grid");
+  }
+  auto scene = load_terrain_scene(*region, a.terrain, viewer);
   if (!scene) return fail(scene.error());
   auto ctx = GlContext::create();
   if (!ctx) return fail(ctx.error());

@@ -4,9 +4,11 @@
 #include "render_common.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "aclight/dat.hpp"
+#include "aclight/scene_lod.hpp"
 #include "command.hpp"
 
 namespace aclight::cli {
@@ -20,6 +22,10 @@ void add_terrain_options(CLI::App& app, TerrainArgs& args) {
                  "south-west landblock 0xXXYY (default: the builtin area's)");
   app.add_option("--blocks", args.blocks,
                  "landblocks per side (default 4 for builtin, 2 for a dat)");
+  app.add_option("--lod", args.lod,
+                 "retail (LOD rings around the viewer's block: the --eye block, else the "
+                 "area's centre) or full (every block at full resolution)")
+      ->capture_default_str();
 }
 
 void add_camera_options(CLI::App& app, CameraArgs& args) {
@@ -69,17 +75,52 @@ Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
 
 }  // namespace ACLIGHT_FILE_LOCAL
 
-Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args) {
+std::optional<std::pair<int, int>> block_of(float x, float y) {
+  const double bx = std::floor(static_cast<double>(x) / 192.0);
+  const double by = std::floor(static_cast<double>(y) / 192.0);
+  if (!(bx >= 0.0 && by >= 0.0 && bx < 255.0 && by < 255.0)) return std::nullopt;
+  return std::make_pair(static_cast<int>(bx), static_cast<int>(by));
+}
+
+inline namespace ACLIGHT_FILE_LOCAL {
+
+Result<TerrainScene> scene_of(const std::vector<Landblock>& blocks,
+                              std::span<const float, 256> table, const TerrainArgs& args,
+                              const TerrainArea& area, std::optional<std::pair<int, int>> viewer) {
+  if (args.lod == "full") return make_terrain_scene(blocks, table);
+  if (args.lod != "retail")
+    return Error{ErrorCode::kParse, "--lod: retail or full, got \"" + args.lod + "\""};
+  const auto v =
+      viewer ? *viewer
+             : std::make_pair(area.block_x + area.blocks / 2, area.block_y + area.blocks / 2);
+  TerrainScene s = make_terrain_scene(blocks, table, LodMode::kRetail, v.first, v.second);
+  if (s.blocks.empty()) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf,
+                  "--lod retail: no block of the area lies within 5 blocks of the viewer's block "
+                  "0x%02X%02X",
+                  v.first, v.second);
+    return Error{ErrorCode::kBadValue, buf};
+  }
+  return s;
+}
+
+}  // namespace ACLIGHT_FILE_LOCAL
+
+Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args,
+                                        std::optional<std::pair<int, int>> viewer) {
   if (args.terrain == "builtin" || args.terrain == "flat") {
     auto area = area_from(args, args.terrain == "flat" ? 2 : builtin_terrain_area().blocks);
     if (!area) return area.error();
     const auto table = terrain_height_table(region);
     auto blocks = args.terrain == "flat" ? flat_terrain(*area) : builtin_terrain(*area, table);
     if (!blocks) return blocks.error();
-    return make_terrain_scene(*blocks, table);
+    return scene_of(*blocks, table, args, *area, viewer);
   }
   auto area = area_from(args, 2);
   if (!area) return area.error();
+  if (args.lod != "retail" && args.lod != "full")
+    return Error{ErrorCode::kParse, "--lod: retail or full, got \"" + args.lod + "\""};
   auto dat = DatFile::open(args.terrain);
   if (!dat) return dat.error();
   std::vector<Landblock> blocks;
@@ -93,7 +134,14 @@ Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs&
       blocks.push_back(*lb);
     }
   }
-  return make_terrain_scene(blocks, region.land_defs.land_height_table);
+  return scene_of(blocks, region.land_defs.land_height_table, args, *area, viewer);
+}
+
+std::optional<Vec3> eye_point(const CameraArgs& args) {
+  if (args.eye.empty()) return std::nullopt;
+  auto v = parse_vec3("--eye", args.eye);
+  if (!v) return std::nullopt;
+  return *v;
 }
 
 Result<std::optional<Camera>> make_camera(const CameraArgs& args, const TerrainScene& scene,

@@ -19,6 +19,7 @@ struct TerrainArgs {
   std::string terrain = "builtin";  // builtin | flat | CELL.dat
   std::string block;                // 0xXXYY, the south-west block
   int blocks = 0;                   // per side; 0 = the default
+  std::string lod = "retail";       // retail | full
 };
 
 void add_terrain_options(CLI::App& app, TerrainArgs& args);
@@ -35,9 +36,17 @@ void add_camera_options(CLI::App& app, CameraArgs& args);
 // triple, equal points, a field of view outside (0, 180).
 Result<std::optional<Camera>> make_camera(const CameraArgs& args, const TerrainScene& scene,
                                           float aspect);
+// The --eye point in world units, when given and valid.
+std::optional<Vec3> eye_point(const CameraArgs& args);
 // The landblocks the arguments name and their scene (height table: terrain_height_table for
-// builtin/flat, the region's own table for a cell dat, as retail uses it).
-Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args);
+// builtin/flat, the region's own table for a cell dat, as retail uses it). With --lod retail the
+// blocks are generated for a viewer in block `viewer` (default: the area's centre block), and
+// blocks of the area outside its 11 × 11 window are left out.
+Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs& args,
+                                        std::optional<std::pair<int, int>> viewer = {});
+// The landblock (x, y) holding world point (x, y): floor(x / 192), floor(y / 192); nullopt off
+// the 255 × 255 grid.
+std::optional<std::pair<int, int>> block_of(float x, float y);
 // "WxH" → (W, H), each 16..8192.
 Result<std::pair<int, int>> parse_size(const std::string& text);
 Result<LightingModel> model_by_name(const std::string& name);
