@@ -1,20 +1,26 @@
 #!/usr/bin/env python3
 """Writes data/builtin_region.json, the embedded `builtin` region (docs/sky.md "The builtin region").
 
-Measured data (ac-formats.md):
+Measured data (ac-formats.md and the end-of-retail values of issue 11):
   - the Dereth calendar of §3.3;
-  - day group 0 "Sunny": the 11 keyframes of §8.2 with the headings/pitches derived in §8.3
-    (night pitch taken as 0.9 degrees), and the sky objects of §8.4.
+  - Dereth's 20 day groups in its order and with its names (§8.1): Sunny x3, Rainy, Sunny x3,
+    Rainy, Clear, Rainy, Clear, Clear, Cloudy x3, Rainy x5, chance_of_occur 5.0 each, with
+    Dereth's keyframe counts (Sunny, Clear, Cloudy 11; Rainy 13, the last two Rainy 11);
+  - tick_size 0.8 and light_tick_size 15 (the end-of-retail values);
+  - group 0 "Sunny": the 11 keyframes of §8.2 with the headings/pitches derived in §8.3
+    (night pitch taken as 0.9 degrees), and the sky objects of §8.4;
+  - group 8 "Clear", keyframe 4: begins at 0.27 with world fog 150..2400, colour 0xFFC3C8DC.
 Choices where the published data is silent (documented in docs/sky.md):
   - world_fog = 1 and alpha 0xFF on every colour; no SkyObjectReplace lists in "Sunny";
   - the land_height_table is the SAMPLE 2*i (the real table is unpublished, ac-formats §9 item 1).
-SAMPLE data designed for aclight (not from any dat): the groups "Clear", "Cloudy" and "Rainy",
-whose names carry the suffix " (aclight sample)".
+SAMPLE data designed for aclight (not from any dat): every other keyframe value of every group
+other than 0 (groups 1, 2, 4, 5, 6 repeat group 0's keys; the Clear, Cloudy and Rainy groups
+carry sample skies). Each group says what in it is sample in its "aclight_sample" field, which
+the reader ignores.
 """
 import json
 import os
 
-SAMPLE = " (aclight sample)"
 
 
 def argb(r, g, b, a=0xFF):
@@ -80,13 +86,15 @@ def sunny():
 
 def clear():
     # SAMPLE: a cloudless day: crisper, bluer, farther fog; the cloud band fully transparent.
+    # REAL (group 8): keyframe 4 begins at 0.27 with fog 150..2400, colour 0xFFC3C8DC; the other
+    # values of that keyframe and all of the others are sample.
     hide = [rep(CLOUDS, transparent=100.0)]
     k = [
         (0.0, 0.20, (200, 210, 235), 0.35, (120, 110, 230), (10, 12, 30), 0.0, 500.0, 90.0, NIGHT_PITCH),
+        (0.02, 0.22, (200, 210, 235), 0.38, (130, 120, 232), (12, 14, 34), 0.0, 500.0, 90.0, NIGHT_PITCH),
         (0.16, 0.35, (210, 215, 235), 0.40, (170, 170, 240), (20, 24, 48), 0.0, 600.0, 90.0, NIGHT_PITCH),
         (0.21, 0.55, (255, 200, 140), 0.40, (200, 190, 240), (120, 110, 130), 100.0, 1200.0, 90.0, 8.0),
-        (0.27, 0.80, (255, 235, 200), 0.35, (215, 225, 255), (170, 200, 240), 200.0, 3200.0, 90.0, 25.0),
-        (0.45, 0.95, (255, 250, 235), 0.35, (220, 232, 255), (165, 200, 245), 250.0, 3600.0, 90.0, 65.0),
+        (0.27, 0.80, (255, 235, 200), 0.35, (215, 225, 255), (195, 200, 220), 150.0, 2400.0, 90.0, 25.0),
         (0.61, 1.00, (255, 250, 235), 0.35, (220, 232, 255), (165, 200, 245), 250.0, 3600.0, 90.0, 88.0),
         (0.611, 1.00, (255, 250, 235), 0.35, (220, 232, 255), (165, 200, 245), 250.0, 3600.0, 270.0, 88.0),
         (0.80, 0.85, (255, 235, 200), 0.35, (215, 225, 255), (170, 200, 240), 200.0, 3200.0, 270.0, 30.0),
@@ -94,7 +102,7 @@ def clear():
         (0.94, 0.30, (210, 215, 235), 0.38, (150, 130, 235), (30, 28, 52), 0.0, 600.0, 270.0, NIGHT_PITCH),
         (0.999, 0.20, (200, 210, 235), 0.35, (120, 110, 230), (10, 12, 30), 0.0, 500.0, 270.0, NIGHT_PITCH),
     ]
-    return {"chance_of_occur": 5.0, "name": "Clear" + SAMPLE, "sky_objects": SKY_OBJECTS,
+    return {"chance_of_occur": 5.0, "name": "Clear", "sky_objects": SKY_OBJECTS,
             "sky_times": [key(*x, replaces=hide) for x in k]}
 
 
@@ -117,11 +125,11 @@ def cloudy():
         (0.94, 0.22, (180, 180, 190), 0.42, (135, 130, 165), (40, 40, 46), 0.0, 350.0, 270.0, NIGHT_PITCH, ()),
         (0.999, 0.15, (170, 170, 185), 0.40, (120, 115, 160), (28, 28, 34), 0.0, 350.0, 270.0, NIGHT_PITCH, ()),
     ]
-    return {"chance_of_occur": 5.0, "name": "Cloudy" + SAMPLE, "sky_objects": objs,
+    return {"chance_of_occur": 5.0, "name": "Cloudy", "sky_objects": objs,
             "sky_times": [key(*x[:10], replaces=x[10]) for x in k]}
 
 
-def rainy():
+def rainy(keys=13):
     # SAMPLE: rain: a dim blue-grey day with close fog, 13 keys like Dereth's rainy groups; the sun
     # and moons hidden (transparent 100), the clouds darkened (max_bright 40..60, lerped between keys).
     objs = [dict(o) for o in SKY_OBJECTS]
@@ -145,8 +153,43 @@ def rainy():
         (0.96, 0.12, (155, 158, 175), 0.40, (100, 102, 145), (24, 25, 32), 0.0, 300.0, 270.0, NIGHT_PITCH, 40.0),
         (0.999, 0.10, (150, 155, 175), 0.38, (90, 95, 140), (18, 20, 26), 0.0, 250.0, 270.0, NIGHT_PITCH, 40.0),
     ]
-    return {"chance_of_occur": 5.0, "name": "Rainy" + SAMPLE, "sky_objects": objs,
+    if keys == 11:  # Dereth's last two Rainy groups have 11 keyframes: drop 0.08 and 0.40
+        k = [x for x in k if x[0] not in (0.08, 0.40)]
+    return {"chance_of_occur": 5.0, "name": "Rainy", "sky_objects": objs,
             "sky_times": [key(*x[:10], replaces=rp(x[10])) for x in k]}
+
+
+SAMPLE_NOTE = {
+    "Sunny": "SAMPLE: the keyframes and sky objects of group 0 (Dereth's own for this group are "
+             "unpublished)",
+    "Clear": "SAMPLE: every value except, in group 8, keyframe 4's begin 0.27 and world fog "
+             "150..2400, 0xFFC3C8DC (end-of-retail data)",
+    "Cloudy": "SAMPLE: every keyframe value",
+    "Rainy": "SAMPLE: every keyframe value",
+}
+
+
+def labelled(group, note):
+    g = dict(group)
+    g["aclight_sample"] = note
+    return g
+
+
+def dereth_day_groups():
+    # ac-formats §8.1: Dereth's order, names and keyframe counts.
+    order = ["Sunny"] * 3 + ["Rainy"] + ["Sunny"] * 3 + ["Rainy", "Clear", "Rainy", "Clear",
+             "Clear"] + ["Cloudy"] * 3 + ["Rainy"] * 5
+    make = {"Sunny": sunny, "Clear": clear, "Cloudy": cloudy, "Rainy": rainy}
+    groups = []
+    for i, name in enumerate(order):
+        if i == 0:
+            groups.append(labelled(sunny(), "REAL: Dereth's group 0 (ac-formats 8.2-8.4); "
+                                   "world_fog flags, alpha bytes and the night pitch chosen"))
+        elif name == "Rainy" and i >= 18:
+            groups.append(labelled(rainy(keys=11), SAMPLE_NOTE[name]))
+        else:
+            groups.append(labelled(make[name](), SAMPLE_NOTE[name]))
+    return groups
 
 
 HOURS = ["Darktide", "Darktide-and-Half", "Foredawn", "Foredawn-and-Half", "Dawnsong",
@@ -158,11 +201,14 @@ SEASONS = ["Morningthaw", "Solclaim", "Seedsow", "Leafdawning", "Verdantine", "T
 
 region = {
     "aclight_sample": (
-        "aclight's embedded default region. Calendar: Dereth (ac-formats 3.3). Day group 0 'Sunny': "
-        "Dereth's measured keyframes (ac-formats 8.2, derived heading/pitch, night pitch 0.9) and sky "
-        "objects (8.4); world_fog flags and alpha bytes chosen. Groups named '(aclight sample)' and "
-        "the land_height_table (2*i) are SAMPLE data designed for aclight, not from any dat. "
-        "Generated by data/make_builtin_region.py; see docs/sky.md."),
+        "aclight's embedded default region. Calendar: Dereth (ac-formats 3.3). Day groups: Dereth's 20 "
+        "in its order, names and keyframe counts (ac-formats 8.1), chance 5.0 each; tick 0.8 s, light "
+        "tick 15 s. Day group 0 'Sunny': Dereth's measured keyframes (ac-formats 8.2, derived "
+        "heading/pitch, night pitch 0.9) and sky objects (8.4); world_fog flags and alpha bytes chosen. "
+        "Group 8 'Clear' keyframe 4: begin 0.27, fog 150..2400, 0xFFC3C8DC. Every other keyframe "
+        "value (each group's 'aclight_sample' says which) and the land_height_table (2*i) are SAMPLE "
+        "data designed for aclight, not from any dat. Generated by data/make_builtin_region.py; see "
+        "docs/sky.md."),
     "id": 0x13000000, "number": 1, "version": 3, "name": "Dereth",
     "land_defs": {"num_block_length": 255, "num_block_width": 255, "square_length": 24.0,
                   "lblock_length": 8, "vertex_per_cell": 1, "max_obj_height": 200.0,
@@ -177,8 +223,8 @@ region = {
         "seasons": [{"start_date": 30 * i, "name": n} for i, n in enumerate(SEASONS)],
     },
     "parts_mask": 16,
-    "sky": {"tick_size": 3.0, "light_tick_size": 20.0,
-            "day_groups": [sunny(), clear(), cloudy(), rainy()]},
+    "sky": {"tick_size": 0.8, "light_tick_size": 15.0,
+            "day_groups": dereth_day_groups()},
 }
 
 out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "builtin_region.json")

@@ -76,7 +76,10 @@ AtmosphereSnapshot to_snapshot(const aclight_lighting& l) {
   s.t = l.t;
   s.day_group = l.day_group;
   set_snapshot_lighting(s, l.ambient_level, to_state(l));
+  // The C struct carries one fog flag; the UBO built from it enables fog exactly when it is set
+  // (docs/c-api.md), as before the device's FOGENABLE (fog_on) was told apart.
   s.fog.enabled = l.fog_enabled != 0;
+  s.fog_on = s.fog.enabled;
   s.fog.min = l.fog_min;
   s.fog.max = l.fog_max;
   s.fog.color = Color8{l.fog_color[0], l.fog_color[1], l.fog_color[2], 255};

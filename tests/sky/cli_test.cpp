@@ -75,8 +75,8 @@ TEST_F(SkyCli, SkyJsonIsTheNoonOfSunny) {
 }
 
 TEST_F(SkyCli, TimeJson) {
-  // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has 4 groups:
-  // (hash(100, 360, 15)·4) >> 32 = 2.
+  // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has Dereth's 20
+  // groups: x = hash(100, 360, 15) = 0x8200928A (python3, spec §2.3), (x·20) >> 32 = 10, "Clear".
   const CliRun r = run("time builtin --time 14478210 --json");
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -87,7 +87,8 @@ TEST_F(SkyCli, TimeJson) {
   EXPECT_EQ(j["hour"], 8);
   EXPECT_EQ(j["hour_name"], "Midsong");
   EXPECT_EQ(as_float(j["t"]), 0.5f);
-  EXPECT_EQ(j["day_group"], 2);
+  EXPECT_EQ(j["day_group"], 10);
+  EXPECT_EQ(j["day_group_name"], "Clear");
   EXPECT_EQ(j["date"], "Leafdawning 11, 15 P.Y.");
 }
 
@@ -111,9 +112,9 @@ TEST_F(SkyCli, BadArgumentsAreUsageErrors) {
   EXPECT_EQ(run("sky builtin --t zero --json").code, 2);
   EXPECT_EQ(run("light builtin --t 0.5 --normal 0,0 --model retail-terrain").code, 2);
   EXPECT_EQ(run("light builtin --t 0.5 --normal 0,0,1 --model nope").code, 2);
-  EXPECT_EQ(run("sky builtin --t 0.5 --group 9").code, 1);  // the region has 4 groups
+  EXPECT_EQ(run("sky builtin --t 0.5 --group 20").code, 1);  // the region has 20 groups
   EXPECT_EQ(run("sky /nonexistent/region.json --t 0.5").code, 1);
-  EXPECT_TRUE(run("sky builtin --t 0.5 --group 9 --json").out.empty());  // nothing on stdout
+  EXPECT_TRUE(run("sky builtin --t 0.5 --group 20 --json").out.empty());  // nothing on stdout
 }
 
 TEST_F(SkyCli, CurvesWritesAPng) {
