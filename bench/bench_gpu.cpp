@@ -1,6 +1,8 @@
 // Frames per second of the terrain render on the headless GL driver (llvmpipe here) at
-// 1280×720 (issue 5), for the builtin landscape seen in perspective and from the top, with the
-// CPU relight of the same vertices in the same run for scale.
+// 1280×720 (issue 5), for the builtin landscape seen in perspective and from the top; the retail
+// scene (issue 11: the 11 × 11 LOD window around the viewer, seen from inside it with retail's
+// field of view and radial fog, black clear); and the CPU relight of the same vertices in the
+// same run for scale.
 //   build/release/bench/bench_gpu --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -21,6 +23,7 @@ AtmosphereSnapshot noon() {
   s.sun = Vec3{0.3f, -0.1f, 0.75f};
   s.dir_color_raw = Color8{250, 215, 151, 255};
   s.fog = FogState{true, 150.0f, 2400.0f, Color8{195, 200, 220, 255}};
+  s.fog_on = true;
   return s;
 }
 
@@ -66,6 +69,57 @@ BENCHMARK(BM_TerrainFrame)
     ->Args({4, 1})
     ->Args({8, 1})
     ->Args({4, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The retail scene: the 11 × 11 window of builtin blocks around the viewer's block (0xAEB9),
+// generated at its LOD rings (range(0) = 1) or all at full resolution (0), seen from 40 units
+// above the centre of the viewer's block looking north-east and a little down, vertical field
+// of view 67.5°, radial fog 150..2400.
+void BM_RetailSceneFrame(benchmark::State& state) {
+  GlContext* ctx = context();
+  if (ctx == nullptr) {
+    state.SkipWithError("no EGL device");
+    return;
+  }
+  const bool lod = state.range(0) != 0;
+  const auto table = synthetic_height_table();
+  auto lbs = builtin_terrain(TerrainArea{0xA9, 0xB4, 11}, table);
+  const TerrainScene scene = lod ? make_terrain_scene(*lbs, table, LodMode::kRetail, 0xAE, 0xB9)
+                                 : make_terrain_scene(*lbs, table);
+  constexpr int kW = 1280, kH = 720;
+  auto renderer = TerrainRenderer::create(*ctx, scene, kW, kH);
+  if (!renderer) {
+    state.SkipWithError(renderer.error().message.c_str());
+    return;
+  }
+  TerrainRenderSettings s;
+  s.width = kW;
+  s.height = kH;
+  const float z = scene.bounds.max.z + 40.0f;
+  s.camera = Camera::look_at(Vec3{1056.0f, 1056.0f, z}, Vec3{1656.0f, 1856.0f, z - 120.0f}, 67.5f,
+                             float(kW) / kH);
+  s.model = LightingModel::preset(LightingModelKind::kRetailTerrain);
+  const AtmosphereSnapshot snap = noon();
+  for (auto _ : state) {
+    Status st = (*renderer)->draw(snap, s);
+    if (!st) state.SkipWithError(st.error().message.c_str());
+  }
+  std::size_t vertices = 0, triangles = 0;
+  for (const TerrainBlock& b : scene.blocks) {
+    vertices += b.positions.size();
+    triangles += b.triangles.size();
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.SetLabel(ctx->renderer());
+}
+BENCHMARK(BM_RetailSceneFrame)
+    ->ArgNames({"lod"})
+    ->Arg(1)
+    ->Arg(0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

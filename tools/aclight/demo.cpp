@@ -1,7 +1,8 @@
-// aclight demo, the main job of `make demo` (issue 5): renders the builtin region's Sunny day
-// into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day, a
-// perspective view at noon, retail beside legacy at dusk, and the `curves` plot) and prints
-// what it wrote with a short table of the atmosphere at those times.
+// aclight demo, the main job of `make demo` (issues 5, 11): renders the builtin region's Sunny
+// day into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day,
+// a perspective view at noon, retail beside legacy at dusk, the retail scene from inside its LOD
+// window at dawn, noon and dusk, the LOD window from above beside full resolution, and the
+// `curves` plot) and prints what it wrote with a short table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
 #include <cstdio>
@@ -135,7 +136,65 @@ int run_demo(const std::string& out_dir) {
   if (Status st = write_png_rgba(cmp_path, cmp); !st) return fail(st.error());
   wrote.push_back(cmp_path);
 
-  // 3. The curves plot, by the `curves` subcommand itself.
+  // 3. The retail scene: the 11 × 11 LOD window around the viewer's block, seen from inside it
+  // with retail's field of view, radial fog and black clear, at dawn, noon and dusk.
+  TerrainArgs window;
+  window.blocks = 11;
+  window.lod = "retail";  // rings around the centre block, 0xAEB9
+  auto rings = load_terrain_scene(*region, window);
+  if (!rings) return fail(rings.error());
+  constexpr int kSW = 640, kSH = 360;
+  auto sr = TerrainRenderer::create(**ctx, *rings, kSW, kSH);
+  if (!sr) return fail(sr.error());
+  TerrainRenderSettings ss;
+  ss.width = kSW;
+  ss.height = kSH;
+  const float eye_z = rings->bounds.min.z + 0.75f * (rings->bounds.max.z - rings->bounds.min.z);
+  ss.camera = Camera::look_at(Vec3{1056.0f, 1056.0f, eye_z}, Vec3{1856.0f, 1656.0f, eye_z - 160.0f},
+                              67.5f, float(kSW) / float(kSH));
+  ss.model = *LightingModel::from_name("retail-terrain");
+  std::vector<RgbaImage> day;
+  std::vector<std::string> day_names;
+  for (std::size_t i : {std::size_t{0}, std::size_t{2}, std::size_t{3}}) {
+    if (Status r = (*sr)->draw(snaps[i], ss); !r) return fail(r.error());
+    day.push_back((*sr)->read_image());
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s t=%.2f, fog %g..%g", kTimes[i].name,
+                  static_cast<double>(kTimes[i].t), static_cast<double>(snaps[i].fog.min),
+                  static_cast<double>(snaps[i].fog.max));
+    day_names.emplace_back(buf);
+  }
+  const RgbaImage scene_sheet = compose_sheet(
+      {day}, {}, day_names,
+      "retail scene: LOD rings around block 0xAEB9, radial vertex fog, black clear (no sky pass "
+      "yet)");
+  const std::string scene_path = out_dir + "/retail_scene.png";
+  if (Status st = write_png_rgba(scene_path, scene_sheet); !st) return fail(st.error());
+  wrote.push_back(scene_path);
+
+  // 4. The LOD window from above beside the same blocks at full resolution, at noon.
+  TerrainArgs all = window;
+  all.lod = "full";
+  auto flat_lod = load_terrain_scene(*region, all);
+  if (!flat_lod) return fail(flat_lod.error());
+  std::vector<RgbaImage> tops;
+  for (const TerrainScene* sc : {&*rings, &*flat_lod}) {
+    TerrainRenderSettings ts;
+    ts.width = ts.height = 440;
+    ts.camera = Camera::top(*sc);
+    ts.model = *LightingModel::from_name("retail-terrain");
+    auto img = render_terrain(**ctx, *sc, snaps[2], ts);
+    if (!img) return fail(img.error());
+    tops.push_back(*img);
+  }
+  const RgbaImage lod_sheet =
+      compose_sheet({tops}, {}, {"--lod retail (rings 1, 2, 4, 8)", "--lod full"},
+                    "11 x 11 builtin blocks from above at noon");
+  const std::string lod_path = out_dir + "/lod_top.png";
+  if (Status st = write_png_rgba(lod_path, lod_sheet); !st) return fail(st.error());
+  wrote.push_back(lod_path);
+
+  // 5. The curves plot, by the `curves` subcommand itself.
   const std::string curves_path = out_dir + "/curves.png";
   const int rc = run_subcommand("curves", {"builtin", "--group", "0", "-o", curves_path});
   if (rc == 0) {

@@ -55,7 +55,8 @@ int run(const RenderArgs& a) {
     return fail("--sky: retail, none or gradient, got \"" + a.sky + "\"");
   if (a.albedo != "palette" && a.albedo != "white")
     return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
-  std::pair<int, int> size = a.view == "top" ? std::make_pair(768, 768) : std::make_pair(1280, 720);
+  const bool top = a.view == "top" && a.camera.eye.empty();
+  std::pair<int, int> size = top ? std::make_pair(768, 768) : std::make_pair(1280, 720);
   if (!a.size.empty()) {
     auto s = parse_size(a.size);
     if (!s) return fail(s.error());
