@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/terrain.hpp"
 
 namespace aclight {
@@ -26,12 +27,12 @@ struct LodBlock {
 
 // The blocks (vx + dx, vy + dy), |dx|, |dy| ≤ 5, that lie on the 255 × 255 grid, x-major
 // (dx outer, dy inner), each with block_orient(dx, dy).
-std::vector<LodBlock> lod_window(int viewer_block_x, int viewer_block_y);
+ACLIGHT_API std::vector<LodBlock> lod_window(int viewer_block_x, int viewer_block_y);
 
 // What block (bx, by) is generated at for a viewer in block (vx, vy): block_orient of the offset
 // under kRetail (nullopt outside the window: retail has it unloaded), poly size 1 and no seam
 // direction under kFull.
-std::optional<BlockOrient> lod_orient(LodMode mode, int viewer_block_x, int viewer_block_y,
-                                      int block_x, int block_y);
+ACLIGHT_API std::optional<BlockOrient> lod_orient(LodMode mode, int viewer_block_x,
+                                                  int viewer_block_y, int block_x, int block_y);
 
 }  // namespace aclight

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "aclight/asset_geometry.hpp"
+#include "aclight/export.hpp"
 #include "aclight/sky.hpp"
 #include "aclight/types.hpp"
 
@@ -28,10 +29,10 @@ inline constexpr float kSkyFarScale = 4.0f;             // GameSky::Draw: zfar �
 
 // GameSky::CalcFrame: R_y(−rotation°)·R_z(−heading°), built as retail builds it (set_heading
 // through set_vector_heading, then grotate about world +Y, both renormalised in double).
-Quaternion sky_orientation(float heading_degrees, float rotation_degrees);
+ACLIGHT_API Quaternion sky_orientation(float heading_degrees, float rotation_degrees);
 
 // One live sky object (a CPhysicsObj of GameSky), after UseTime and UpdatePosition.
-struct SkyObjectInstance {
+struct ACLIGHT_API SkyObjectInstance {
   std::size_t index = 0;  // into the day group's sky objects (and the SkyObjectState list)
   std::uint32_t gfx_id = 0;
   std::uint32_t properties = 0;
@@ -77,7 +78,7 @@ struct SkyPass {
 };
 
 // GameSky's object list, kept across frames as retail keeps its CPhysicsObjs.
-class GameSkyObjects {
+class ACLIGHT_API GameSkyObjects {
  public:
   // GameSky::UseTime after GetSky: CreateDeletePhysicsObjects (keep an object while its gfx id
   // and properties are unchanged and, for weather objects, weather was not toggled), then each

@@ -10,13 +10,14 @@
 #include <vector>
 
 #include "aclight/dat.hpp"
+#include "aclight/export.hpp"
 #include "aclight/terrain_desc.hpp"
 
 namespace aclight {
 
 // The RenderSurface id that holds the texels of a synthetic SurfaceTexture: 0x06000000 | the
 // texture id's low 24 bits (0x05F00001 -> 0x06F00001).
-std::uint32_t synthetic_render_surface_id(std::uint32_t surface_texture_id);
+ACLIGHT_API std::uint32_t synthetic_render_surface_id(std::uint32_t surface_texture_id);
 
 // One SurfaceTexture (one level) and its RenderSurface per image the TexMerge names:
 //  - each TMTerrainDesc's tex_gid: A8R8G8B8, base_tex_size / tex_tiling texels square (so the
@@ -25,8 +26,7 @@ std::uint32_t synthetic_render_surface_id(std::uint32_t surface_texture_id);
 //  - each corner, side and road map: CUSTOM_LSCAPE_ALPHA, base_tex_size / 2 square (replicate
 //    mode at full detail, as Dereth's 512 under 1024).
 // Ids named twice are written once. `seed` varies the noise.
-std::vector<DatWriteRecord> synthetic_terrain_texture_records(const TexMerge& merge,
-                                                              const std::vector<TerrainType>& types,
-                                                              std::uint32_t seed = 1);
+ACLIGHT_API std::vector<DatWriteRecord> synthetic_terrain_texture_records(
+    const TexMerge& merge, const std::vector<TerrainType>& types, std::uint32_t seed = 1);
 
 }  // namespace aclight

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/result.hpp"
 
 namespace aclight {
@@ -87,8 +88,8 @@ struct TerrainDesc {
 
 // A TerrainDesc on its own (the bytes of that part of a Region record, 4-aligned at its start).
 // Every byte must be used; errors name the field and the byte offset.
-Result<TerrainDesc> decode_terrain_desc(std::span<const std::uint8_t> bytes);
+ACLIGHT_API Result<TerrainDesc> decode_terrain_desc(std::span<const std::uint8_t> bytes);
 // encode_terrain_desc(decode_terrain_desc(x)) == x when the string pads are zero.
-std::vector<std::uint8_t> encode_terrain_desc(const TerrainDesc& desc);
+ACLIGHT_API std::vector<std::uint8_t> encode_terrain_desc(const TerrainDesc& desc);
 
 }  // namespace aclight
