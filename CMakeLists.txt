@@ -29,6 +29,11 @@ include(cmake/Embed.cmake)
 # the definition, and the GLSL path (llvmpipe does not fuse either) matches it bit for bit.
 add_compile_options(-ffp-contract=off)
 set(ACLIGHT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12's -Wrestrict misfires inside libstdc++'s std::string concatenation at -O3 (GCC bug
+  # 105651, fixed in 13); it reports the library, not this code.
+  list(APPEND ACLIGHT_WARNINGS -Wno-restrict)
+endif()
 if(ACLIGHT_WERROR)
   list(APPEND ACLIGHT_WARNINGS -Werror)
 endif()

@@ -14,37 +14,16 @@
 #include "aclight/surface.hpp"
 #include "aclight/texture.hpp"
 #include "assets/hex_bytes.hpp"
+#include "support/cli_runner.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
 
-#ifdef ACLIGHT_CLI
-const std::string kCli = ACLIGHT_CLI;
-#else
-const std::string kCli;
-#endif
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CliRun run(const test::TempDir& dir, const std::string& args) {
-  const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-  CliRun r;
-  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-  auto o = test::read_bytes(out), e = test::read_bytes(err);
-  r.out.assign(o.begin(), o.end());
-  r.err.assign(e.begin(), e.end());
-  return r;
-}
-
 class CliTexture : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
     DatWriter w;
     // The worked examples of docs/assets.md, through the encoders.
     w.add(0x04000001u, encode_palette(Palette{0x04000001u, {0xFF000000u, 0xFFFF8000u}}));
@@ -80,15 +59,15 @@ class CliTexture : public ::testing::Test {
 
   // ordered_json keeps the printed key order ("type" and "id" come first).
   nlohmann::ordered_json show(const std::string& id) {
-    CliRun r = run(dir_, "show " + dat_ + " " + id + " --json");
-    EXPECT_EQ(r.exit_code, 0) << r.err;
+    test::CliRun r = test::run_cli("show " + dat_ + " " + id + " --json");
+    EXPECT_EQ(r.code, 0) << r.err;
     return nlohmann::ordered_json::parse(r.out);
   }
 
   RgbaImage png(const std::string& args) {
     const std::string file = dir_.file("out.png");
-    CliRun r = run(dir_, "extract " + dat_ + " " + args + " --png " + file);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
+    test::CliRun r = test::run_cli("extract " + dat_ + " " + args + " --png " + file);
+    EXPECT_EQ(r.code, 0) << r.err;
     auto img = read_png_rgba(file);
     EXPECT_TRUE(img.ok());
     return img.ok() ? *img : RgbaImage{};
@@ -151,8 +130,8 @@ TEST_F(CliTexture, ShowSurface) {
 }
 
 TEST_F(CliTexture, ShowTextPrintsASummary) {
-  CliRun r = run(dir_, "show " + dat_ + " 0x06000001");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r = test::run_cli("show " + dat_ + " 0x06000001");
+  EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("DXT1"), std::string::npos) << r.out;
 }
 
@@ -190,17 +169,17 @@ TEST_F(CliTexture, ExtractSurfaceTextureAndSurfacePng) {
 
 TEST_F(CliTexture, ExtractErrors) {
   const std::string file = dir_.file("x.png");
-  CliRun missing = run(dir_, "extract " + dat_ + " 0x08000004 --png " + file);
-  EXPECT_EQ(missing.exit_code, 1);
+  test::CliRun missing = test::run_cli("extract " + dat_ + " 0x08000004 --png " + file);
+  EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.err.find("0x05000099"), std::string::npos) << missing.err;
-  CliRun palette = run(dir_, "extract " + dat_ + " 0x04000001 --png " + file);
-  EXPECT_EQ(palette.exit_code, 1);
+  test::CliRun palette = test::run_cli("extract " + dat_ + " 0x04000001 --png " + file);
+  EXPECT_EQ(palette.code, 1);
   EXPECT_NE(palette.err.find("palette"), std::string::npos) << palette.err;
-  EXPECT_EQ(run(dir_, "extract " + dat_ + " 0x06000001").exit_code, 2);  // no output named
-  EXPECT_EQ(run(dir_, "extract " + dat_ + " 0x06000001 --png a.png -o b.bin").exit_code, 2);
+  EXPECT_EQ(test::run_cli("extract " + dat_ + " 0x06000001").code, 2);  // no output named
+  EXPECT_EQ(test::run_cli("extract " + dat_ + " 0x06000001 --png a.png -o b.bin").code, 2);
   // The raw-bytes mode still works.
-  CliRun raw = run(dir_, "extract " + dat_ + " 0x06000001 -o " + dir_.file("rs.bin"));
-  EXPECT_EQ(raw.exit_code, 0) << raw.err;
+  test::CliRun raw = test::run_cli("extract " + dat_ + " 0x06000001 -o " + dir_.file("rs.bin"));
+  EXPECT_EQ(raw.code, 0) << raw.err;
   EXPECT_EQ(test::read_bytes(dir_.file("rs.bin")).size(), 32u);
 }
 
@@ -212,9 +191,10 @@ TEST_F(CliTexture, HighresFallbackForRenderSurfaces) {
   const std::string hi_dat = dir_.file("highres.dat");
   ASSERT_TRUE(hi.write(hi_dat).ok());
   const std::string file = dir_.file("hi.png");
-  EXPECT_EQ(run(dir_, "extract " + dat_ + " 0x06000005 --png " + file).exit_code, 1);
-  CliRun r = run(dir_, "extract " + dat_ + " 0x06000005 --png " + file + " --highres " + hi_dat);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::run_cli("extract " + dat_ + " 0x06000005 --png " + file).code, 1);
+  test::CliRun r =
+      test::run_cli("extract " + dat_ + " 0x06000005 --png " + file + " --highres " + hi_dat);
+  ASSERT_EQ(r.code, 0) << r.err;
   auto img = read_png_rgba(file);
   ASSERT_TRUE(img.ok());
   EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{48, 32, 16, 255}));
@@ -222,8 +202,9 @@ TEST_F(CliTexture, HighresFallbackForRenderSurfaces) {
 
 TEST_F(CliTexture, ContactSheet) {
   const std::string file = dir_.file("sheet.png");
-  CliRun r = run(dir_, "extract " + dat_ + " --contact-sheet " + file + " --sheet-tile 64");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r =
+      test::run_cli("extract " + dat_ + " --contact-sheet " + file + " --sheet-tile 64");
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("2 textures"), std::string::npos) << r.err;
   auto img = read_png_rgba(file);
   ASSERT_TRUE(img.ok());
@@ -236,7 +217,7 @@ TEST_F(CliTexture, ContactSheet) {
   EXPECT_EQ(img->rgba[at + 0], 0);
   EXPECT_EQ(img->rgba[at + 1], 0);
   EXPECT_EQ(img->rgba[at + 2], 255);
-  EXPECT_EQ(run(dir_, "extract " + dat_ + " 0x06000001 --contact-sheet " + file).exit_code, 2);
+  EXPECT_EQ(test::run_cli("extract " + dat_ + " 0x06000001 --contact-sheet " + file).code, 2);
 }
 
 }  // namespace

@@ -13,29 +13,18 @@
 #include "aclight/load_region.hpp"
 #include "aclight/region.hpp"
 #include "assets/worked_examples.hpp"
+#include "support/cli_runner.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
-
-const std::string kCli = std::string(ACLIGHT_BINARY_DIR) + "/tools/aclight/aclight";
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& p) {
-  auto b = test::read_bytes(p);
-  return std::string(b.begin(), b.end());
-}
 
 using nlohmann::json;
 
 class ShowCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
     DatWriter portal;
     portal.add(0x01000001, test::gfxobj_worked_example());
     portal.add(0x02000001, test::setup_worked_example(), true);
@@ -65,20 +54,10 @@ class ShowCli : public ::testing::Test {
     ASSERT_TRUE(cell.write(cell_).ok());
   }
 
-  CliRun run(const std::string& args) {
-    const std::string out = dir_.file("stdout"), err = dir_.file("stderr");
-    const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-    CliRun r;
-    if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-
   json show_json(const std::string& dat, const std::string& id) {
-    CliRun r = run("show " + dat + " " + id + " --json");
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    if (r.exit_code != 0) return json::object();
+    test::CliRun r = test::run_cli("show " + dat + " " + id + " --json");
+    EXPECT_EQ(r.code, 0) << r.err;
+    if (r.code != 0) return json::object();
     return json::parse(r.out);
   }
 
@@ -110,8 +89,8 @@ TEST_F(ShowCli, GfxObj) {
   EXPECT_EQ(j["sort_center"], json::array({0.25, 0.25, 0.0}));
   EXPECT_TRUE(j["degrade"].is_null());
 
-  CliRun text = run("show " + portal_ + " 0x01000001");
-  EXPECT_EQ(text.exit_code, 0) << text.err;
+  test::CliRun text = test::run_cli("show " + portal_ + " 0x01000001");
+  EXPECT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.out.find("1 drawing"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("triangles   1"), std::string::npos) << text.out;
 }
@@ -194,52 +173,52 @@ TEST_F(ShowCli, RegionAndLandblock) {
   ASSERT_EQ(b["height"].size(), 81u);
   EXPECT_EQ(b["terrain"][80], 320);
   EXPECT_EQ(b["height"][80], 80);
-  CliRun text = run("show " + cell_ + " 0xA9B4FFFF");
-  EXPECT_EQ(text.exit_code, 0) << text.err;
+  test::CliRun text = test::run_cli("show " + cell_ + " 0xA9B4FFFF");
+  EXPECT_EQ(text.code, 0) << text.err;
   // Row y = 8 starts with vertex (0, 8): index 8, terrain 0x0020, height 8.
   EXPECT_NE(text.out.find("0020/  8"), std::string::npos) << text.out;
 }
 
 TEST_F(ShowCli, Errors) {
-  CliRun r = run("show " + portal_ + " 0x01000002 --json");
-  EXPECT_EQ(r.exit_code, 1);
+  test::CliRun r = test::run_cli("show " + portal_ + " 0x01000002 --json");
+  EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(r.out.empty());
   EXPECT_NE(r.err.find("gfxobj record 0x01000002"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("byte offset"), std::string::npos) << r.err;
-  r = run("show " + portal_ + " 0x03000001");
-  EXPECT_EQ(r.exit_code, 1);
+  r = test::run_cli("show " + portal_ + " 0x03000001");
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("no type"), std::string::npos) << r.err;
-  r = run("show " + portal_ + " 0x0D000099");
-  EXPECT_EQ(r.exit_code, 1);
-  r = run("show " + portal_ + " notanid");
-  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_cli("show " + portal_ + " 0x0D000099");
+  EXPECT_EQ(r.code, 1);
+  r = test::run_cli("show " + portal_ + " notanid");
+  EXPECT_EQ(r.code, 2);
 }
 
 TEST_F(ShowCli, LsByType) {
-  CliRun r = run("ls " + portal_ + " --type gfxobj --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r = test::run_cli("ls " + portal_ + " --type gfxobj --json");
+  ASSERT_EQ(r.code, 0) << r.err;
   json j = json::parse(r.out);
   ASSERT_EQ(j["records"].size(), 2u);
   EXPECT_EQ(j["records"][0]["id"], 0x01000001);
   EXPECT_EQ(j["records"][1]["id"], 0x01000002);
-  r = run("ls " + cell_ + " --type env_cell --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("ls " + cell_ + " --type env_cell --json");
+  ASSERT_EQ(r.code, 0) << r.err;
   j = json::parse(r.out);
   ASSERT_EQ(j["records"].size(), 1u);
   EXPECT_EQ(j["records"][0]["id"], 0xA9B40100u);
   // In the cell dat, 0xA9B4FFFF is a landblock even though the same number would be no GfxObj.
-  r = run("ls " + cell_ + " --type landblock");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("ls " + cell_ + " --type landblock");
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("0xA9B4FFFF"), std::string::npos);
   EXPECT_EQ(r.out.find("0xA9B4FFFE"), std::string::npos);
-  r = run("ls " + portal_ + " --type setup");
+  r = test::run_cli("ls " + portal_ + " --type setup");
   EXPECT_NE(r.out.find("0x02000001"), std::string::npos);
   EXPECT_EQ(r.out.find("0x01000001"), std::string::npos);
-  r = run("ls " + portal_ + " --type texture");
-  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_cli("ls " + portal_ + " --type texture");
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("not a record type"), std::string::npos);
-  r = run("ls " + portal_ + " --type \"\"");
-  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_cli("ls " + portal_ + " --type \"\"");
+  EXPECT_EQ(r.code, 2);
 }
 
 }  // namespace

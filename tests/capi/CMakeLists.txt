@@ -24,3 +24,8 @@ add_executable(test_capi_interior_c_shared capi_interior_test.c)
 target_compile_options(test_capi_interior_c_shared PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(test_capi_interior_c_shared PRIVATE aclight_shared)
 add_test(NAME capi_interior_c_shared COMMAND test_capi_interior_c_shared)
+# clang links the C++ half of UBSan's runtime only into C++ programs; these C programs use the
+# instrumented C++ library through libaclight.so, so in a clang sanitizer build they link as C++.
+if(ACLIGHT_SANITIZE AND CMAKE_C_COMPILER_ID STREQUAL "Clang")
+  set_target_properties(test_capi_c_shared test_capi_interior_c_shared PROPERTIES LINKER_LANGUAGE CXX)
+endif()

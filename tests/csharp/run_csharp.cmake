@@ -50,12 +50,21 @@ set(args --layout ${WORK_DIR}/layout.txt --lib-dir ${lib_dir} --version ${VERSIO
 # mono's own SIGSEGV handling (null references) must stay its own.
 set(env "")
 if(SANITIZE)
-  execute_process(COMMAND ${C_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
-  execute_process(COMMAND ${C_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # clang's runtime is one shared object with ASan and UBSan (and the coverage hooks of
+  # -fsanitize=fuzzer-no-link); gcc's is libasan.so + libubsan.so.
+  execute_process(COMMAND ${C_COMPILER} --version OUTPUT_VARIABLE compiler_version)
+  if(compiler_version MATCHES "clang")
+    execute_process(COMMAND ${C_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(ubsan "${asan}")
+  else()
+    execute_process(COMMAND ${C_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${C_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
   if(NOT IS_ABSOLUTE "${asan}" OR NOT EXISTS "${asan}" OR NOT IS_ABSOLUTE "${ubsan}" OR NOT EXISTS "${ubsan}")
-    message(FATAL_ERROR "${C_COMPILER} names no libasan.so/libubsan.so to preload into mono "
+    message(FATAL_ERROR "${C_COMPILER} names no sanitizer runtime to preload into mono "
                         "(\"${asan}\", \"${ubsan}\")")
   endif()
   set(env "LD_PRELOAD=${asan}:${ubsan}"

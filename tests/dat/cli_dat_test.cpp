@@ -9,39 +9,16 @@
 #include "aclight/dat.hpp"
 #include "aclight/json.hpp"
 #include "aclight/synthetic.hpp"
+#include "support/cli_runner.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
 
-const std::string kCli = std::string(ACLIGHT_BINARY_DIR) + "/tools/aclight/aclight";
-
-struct CliRun {
-  int exit_code = -1;
-  bool signalled = false;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& p) {
-  auto b = test::read_bytes(p);
-  return std::string(b.begin(), b.end());
-}
-
-CliRun run(const test::TempDir& dir, const std::string& args) {
-  std::string out = dir.file("stdout"), err = dir.file("stderr");
-  int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-  CliRun r;
-  r.signalled = WIFSIGNALED(st);
-  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
 class CliDat : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
   }
   test::TempDir dir_;
 };
@@ -52,13 +29,12 @@ TEST_F(CliDat, PackLsInfoExtract) {
   test::write_bytes(dir_.file("a.bin"), a);
   test::write_bytes(dir_.file("b.bin"), b);
   std::string dat = dir_.file("p.dat");
-  CliRun p =
-      run(dir_, "pack -o " + dat + " --compress --block-size 256 0x13000000:" + dir_.file("a.bin") +
-                    " 42:" + dir_.file("b.bin"));
-  ASSERT_EQ(p.exit_code, 0) << p.err;
+  test::CliRun p = test::run_cli("pack -o " + dat + " --compress --block-size 256 0x13000000:" +
+                                 dir_.file("a.bin") + " 42:" + dir_.file("b.bin"));
+  ASSERT_EQ(p.code, 0) << p.err;
 
-  CliRun ls = run(dir_, "ls " + dat + " --json");
-  ASSERT_EQ(ls.exit_code, 0) << ls.err;
+  test::CliRun ls = test::run_cli("ls " + dat + " --json");
+  ASSERT_EQ(ls.code, 0) << ls.err;
   auto j = nlohmann::json::parse(ls.out);
   ASSERT_EQ(j["records"].size(), 2u);
   EXPECT_EQ(j["records"][0]["id"], 42);
@@ -66,21 +42,21 @@ TEST_F(CliDat, PackLsInfoExtract) {
   EXPECT_EQ(j["records"][1]["compressed"], true);
   EXPECT_TRUE(j["records"][1]["size"].is_number());
 
-  CliRun info = run(dir_, "info " + dat + " --json");
-  ASSERT_EQ(info.exit_code, 0) << info.err;
+  test::CliRun info = test::run_cli("info " + dat + " --json");
+  ASSERT_EQ(info.code, 0) << info.err;
   auto ji = nlohmann::json::parse(info.out);
   EXPECT_EQ(ji["block_size"], 256);
   EXPECT_EQ(ji["records"], 2);
   EXPECT_EQ(ji["tree_depth"], 1);
-  CliRun info_text = run(dir_, "info " + dat);
-  EXPECT_EQ(info_text.exit_code, 0);
+  test::CliRun info_text = test::run_cli("info " + dat);
+  EXPECT_EQ(info_text.code, 0);
   EXPECT_NE(info_text.out.find("depth 1"), std::string::npos) << info_text.out;
 
-  CliRun ex = run(dir_, "extract " + dat + " 0x13000000 -o " + dir_.file("out.bin"));
-  ASSERT_EQ(ex.exit_code, 0) << ex.err;
+  test::CliRun ex = test::run_cli("extract " + dat + " 0x13000000 -o " + dir_.file("out.bin"));
+  ASSERT_EQ(ex.code, 0) << ex.err;
   EXPECT_EQ(test::read_bytes(dir_.file("out.bin")), a);
-  CliRun ex2 = run(dir_, "extract " + dat + " 42 -o " + dir_.file("out2.bin"));
-  ASSERT_EQ(ex2.exit_code, 0) << ex2.err;
+  test::CliRun ex2 = test::run_cli("extract " + dat + " 42 -o " + dir_.file("out2.bin"));
+  ASSERT_EQ(ex2.code, 0) << ex2.err;
   EXPECT_EQ(test::read_bytes(dir_.file("out2.bin")), b);
 }
 
@@ -106,9 +82,9 @@ TEST_F(CliDat, ErrorsExitOneOrTwoNeverASignal) {
            {"region builtin --encode", 2},
            {"info", 2},
        }) {
-    CliRun r = run(dir_, c.args);
+    test::CliRun r = test::run_cli(c.args);
     EXPECT_FALSE(r.signalled) << c.args;
-    EXPECT_EQ(r.exit_code, c.code) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty() || c.code == 2) << c.args;
     EXPECT_FALSE(r.err.empty()) << c.args;
   }
@@ -121,26 +97,26 @@ TEST_F(CliDat, RegionJsonEncodeAndDat) {
   std::string text = region_to_json(region);
   test::write_bytes(json_path, std::vector<std::uint8_t>(text.begin(), text.end()));
   // JSON -> binary record
-  CliRun enc = run(dir_, "region " + json_path + " --encode -o " + dir_.file("r.bin"));
-  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  test::CliRun enc = test::run_cli("region " + json_path + " --encode -o " + dir_.file("r.bin"));
+  ASSERT_EQ(enc.code, 0) << enc.err;
   EXPECT_EQ(test::read_bytes(dir_.file("r.bin")), encode_region(region));
   // binary record in a portal dat -> JSON, exactly the original text
   DatWriter w;
   w.add(kRegionRecordId, encode_region(region), true);
   ASSERT_TRUE(w.write(dir_.file("client_portal.dat")).ok());
-  CliRun js = run(dir_, "region " + dir_.file("client_portal.dat") + " --json");
-  ASSERT_EQ(js.exit_code, 0) << js.err;
+  test::CliRun js = test::run_cli("region " + dir_.file("client_portal.dat") + " --json");
+  ASSERT_EQ(js.code, 0) << js.err;
   EXPECT_EQ(js.out, text + "\n");
   // raw record -> JSON
-  CliRun raw = run(dir_, "region " + dir_.file("r.bin") + " --json");
-  ASSERT_EQ(raw.exit_code, 0) << raw.err;
+  test::CliRun raw = test::run_cli("region " + dir_.file("r.bin") + " --json");
+  ASSERT_EQ(raw.code, 0) << raw.err;
   EXPECT_EQ(raw.out, text + "\n");
   // builtin summary
-  CliRun b = run(dir_, "region builtin");
-  ASSERT_EQ(b.exit_code, 0) << b.err;
+  test::CliRun b = test::run_cli("region builtin");
+  ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_NE(b.out.find("day groups"), std::string::npos);
-  CliRun bj = run(dir_, "region builtin --json");
-  ASSERT_EQ(bj.exit_code, 0);
+  test::CliRun bj = test::run_cli("region builtin --json");
+  ASSERT_EQ(bj.code, 0);
   EXPECT_TRUE(region_from_json(bj.out).ok());
 }
 

@@ -10,7 +10,7 @@ if(TARGET aclight_gl)
   if(TARGET aclight_cli)
     # The done-when check runs the real command line.
     add_dependencies(test_gl aclight_cli)
-    target_compile_definitions(test_gl PRIVATE ACLIGHT_CLI_PATH="$<TARGET_FILE:aclight_cli>")
+    target_compile_definitions(test_gl PRIVATE ACLIGHT_CLI="$<TARGET_FILE:aclight_cli>")
   endif()
   # Under ASan, Mesa's process-lifetime allocations are suppressed, not the tests. One 112-byte
   # indirect leak inside llvmpipe's JIT-compiled code has only unsymbolised frames, so no

@@ -8,20 +8,22 @@
 #include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
 #include "gpu/gl_test_support.hpp"
+#include "support/cli_runner.hpp"
 
 namespace aclight {
 namespace {
 
-#ifdef ACLIGHT_CLI_PATH
-int run(const std::string& args) {
-  const std::string cmd = std::string("\"") + ACLIGHT_CLI_PATH + "\" " + args + " > /dev/null";
-  return std::system(cmd.c_str());
+#ifdef ACLIGHT_CLI
+// The exit code of `aclight ARGS` (tests/support/cli_runner.hpp).
+int cli_exit_code(const std::string& args) {
+  return test::run_cli(args).code;
 }
 
 TEST(GlCliTests, FlatTopNoonIsTheRetailTruncatedNoonColour) {
   ACLIGHT_REQUIRE_GL(ctx);
   const std::string out = std::string(ACLIGHT_TEST_TMP) + "/flat_noon.png";
-  ASSERT_EQ(run("render builtin --terrain flat --view top --t 0.5 --group 0 --model retail-terrain "
+  ASSERT_EQ(cli_exit_code(
+                "render builtin --terrain flat --view top --t 0.5 --group 0 --model retail-terrain "
                 "--albedo white -o \"" +
                 out + "\""),
             0);
@@ -56,7 +58,8 @@ TEST(GlCliTests, CompareWritesASideBySideImage) {
   ACLIGHT_REQUIRE_GL(ctx);
   const std::string out = std::string(ACLIGHT_TEST_TMP) + "/compare.png";
   ASSERT_EQ(
-      run("render builtin --blocks 2 --view perspective --size 320x180 --t 0.3 --group 0 --model "
+      cli_exit_code(
+          "render builtin --blocks 2 --view perspective --size 320x180 --t 0.3 --group 0 --model "
           "retail-terrain --compare legacy-terrain -o \"" +
           out + "\""),
       0);
@@ -73,28 +76,30 @@ TEST(GlCliTests, RendersLandblocksFromACellDat) {
   opt.blocks_x = opt.blocks_y = 3;
   ASSERT_TRUE(write_synthetic_world(dat, opt).ok());
   const std::string out = std::string(ACLIGHT_TEST_TMP) + "/from_dat.png";
-  ASSERT_EQ(run("render builtin --terrain \"" + dat +
-                "\" --block 0x0101 --blocks 2 --size 64x64 --t 0.5 "
-                "--group 0 -o \"" +
-                out + "\""),
+  ASSERT_EQ(cli_exit_code("render builtin --terrain \"" + dat +
+                          "\" --block 0x0101 --blocks 2 --size 64x64 --t 0.5 "
+                          "--group 0 -o \"" +
+                          out + "\""),
             0);
   auto img = read_png_rgba(out);
   ASSERT_TRUE(img.ok()) << img.error().message;
   EXPECT_EQ(img->width, 64);
   // Blocks (2, 2) .. (3, 3) are partly outside the 3 x 3 world: a clean error naming the record.
-  EXPECT_NE(run("render builtin --terrain \"" + dat + "\" --block 0x0202 --blocks 2 --t 0.5 -o \"" +
-                out + "\" 2>/dev/null"),
+  EXPECT_NE(cli_exit_code("render builtin --terrain \"" + dat +
+                          "\" --block 0x0202 --blocks 2 --t 0.5 -o \"" + out + "\" 2>/dev/null"),
             0);
 }
 
 TEST(GlCliTests, BadArgumentsFailCleanly) {
   ACLIGHT_REQUIRE_GL(ctx);
   const std::string out = std::string(ACLIGHT_TEST_TMP) + "/bad.png";
-  EXPECT_NE(run("render builtin --t 0.5 --model nonsense -o \"" + out + "\" 2>/dev/null"), 0);
-  EXPECT_NE(run("render builtin --t 0.5 --size 12 -o \"" + out + "\" 2>/dev/null"), 0);
-  EXPECT_NE(run("render builtin --t 0.5 --block 0xZZ -o \"" + out + "\" 2>/dev/null"), 0);
-  EXPECT_NE(run("render builtin --t 0.5 --blocks 300 -o \"" + out + "\" 2>/dev/null"), 0);
-  EXPECT_NE(run("render builtin --t 0.5 --terrain /nonexistent.dat -o \"" + out + "\" 2>/dev/null"),
+  EXPECT_NE(cli_exit_code("render builtin --t 0.5 --model nonsense -o \"" + out + "\" 2>/dev/null"),
+            0);
+  EXPECT_NE(cli_exit_code("render builtin --t 0.5 --size 12 -o \"" + out + "\" 2>/dev/null"), 0);
+  EXPECT_NE(cli_exit_code("render builtin --t 0.5 --block 0xZZ -o \"" + out + "\" 2>/dev/null"), 0);
+  EXPECT_NE(cli_exit_code("render builtin --t 0.5 --blocks 300 -o \"" + out + "\" 2>/dev/null"), 0);
+  EXPECT_NE(cli_exit_code("render builtin --t 0.5 --terrain /nonexistent.dat -o \"" + out +
+                          "\" 2>/dev/null"),
             0);
 }
 #endif

@@ -9,29 +9,12 @@
 #include <string>
 
 #include "aclight/image_diff.hpp"
+#include "support/cli_runner.hpp"
 
 namespace aclight {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(ACLIGHT_CLI) + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
 
 RgbaImage uniform(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   RgbaImage img{w, h, {}};
@@ -50,7 +33,7 @@ TEST(DiffCliTest, JsonReportAndErrors) {
 
   // Every pixel grey 100 → (110, 100, 90): shift (+10, 0, −10), warmth +20 → warmer; ΔE2000 of
   // that pair 6.658846101 (python3, see image_diff_test.cpp), so mean = p95 = max.
-  CliRun r = run("diff --json " + a + " " + b);
+  test::CliRun r = test::run_cli("diff --json " + a + " " + b);
   ASSERT_EQ(r.code, 0);
   auto j = nlohmann::json::parse(r.out);  // exactly one JSON object on stdout
   EXPECT_EQ(j["width"], 4);
@@ -61,9 +44,9 @@ TEST(DiffCliTest, JsonReportAndErrors) {
   EXPECT_EQ(j["verdict"], "warmer");
   EXPECT_EQ(j["warmth"], 20.0);
 
-  EXPECT_EQ(run("diff " + a + " " + c).code, 1);  // different sizes
-  EXPECT_EQ(run("diff " + a + " " + (dir / "missing.png").string()).code, 1);
-  EXPECT_EQ(run("diff " + a).code, 2);  // usage
+  EXPECT_EQ(test::run_cli("diff " + a + " " + c).code, 1);  // different sizes
+  EXPECT_EQ(test::run_cli("diff " + a + " " + (dir / "missing.png").string()).code, 1);
+  EXPECT_EQ(test::run_cli("diff " + a).code, 2);  // usage
   fs::remove_all(dir);
 }
 

@@ -21,16 +21,25 @@ endif()
 run(${prefix}/bin/aclight version)
 
 set(san_flags "")
+set(san_link_flags "")
 if(SANITIZE)
   set(san_flags "-fsanitize=${SANITIZE}")
+  set(san_link_flags "-fsanitize=${SANITIZE}")
+  # clang links the C++ half of UBSan's runtime only into C++ programs; a C program using the
+  # instrumented C++ library needs it (and libstdc++) too.
+  execute_process(COMMAND ${C_COMPILER} --version OUTPUT_VARIABLE compiler_version)
+  if(compiler_version MATCHES "clang")
+    string(APPEND san_link_flags " -fsanitize-link-c++-runtime -lstdc++")
+  endif()
 endif()
+separate_arguments(san_link_list UNIX_COMMAND "${san_link_flags}")
 
 # 2. CMake consumer: find_package(aclight) from the prefix only.
 run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/cmake-build -G ${GENERATOR}
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
     "-DCMAKE_C_FLAGS=${san_flags}" "-DCMAKE_CXX_FLAGS=${san_flags}"
-    "-DCMAKE_EXE_LINKER_FLAGS=${san_flags}" -DEXPECT_GL=${EXPECT_GL})
+    "-DCMAKE_EXE_LINKER_FLAGS=${san_link_flags}" -DEXPECT_GL=${EXPECT_GL})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/cmake-build)
 foreach(p consumer_cpp consumer_c_static consumer_c_shared)
   run(${WORK_DIR}/cmake-build/${p})
@@ -54,13 +63,13 @@ string(STRIP "${RUN_OUTPUT}" static_libs)
 separate_arguments(static_libs UNIX_COMMAND "${static_libs}")
 file(MAKE_DIRECTORY ${WORK_DIR}/pc)
 run(${C_COMPILER} -std=c11 ${san_flags} ${cflags} -c ${CONSUMER_DIR}/consumer.c -o ${WORK_DIR}/pc/consumer.o)
-run(${C_COMPILER} ${san_flags} ${WORK_DIR}/pc/consumer.o ${libs} -Wl,-rpath,${prefix}/lib
+run(${C_COMPILER} ${san_link_list} ${WORK_DIR}/pc/consumer.o ${libs} -Wl,-rpath,${prefix}/lib
     -o ${WORK_DIR}/pc/consumer_shared)
 run(${WORK_DIR}/pc/consumer_shared)
 message(STATUS "pkg-config shared: ${RUN_OUTPUT}")
 # Static: ask the linker for the archive explicitly, since -laclight would pick the .so.
 list(TRANSFORM static_libs REPLACE "^-laclight$" "-l:libaclight.a")
-run(${C_COMPILER} ${san_flags} ${WORK_DIR}/pc/consumer.o ${static_libs} -o ${WORK_DIR}/pc/consumer_static)
+run(${C_COMPILER} ${san_link_list} ${WORK_DIR}/pc/consumer.o ${static_libs} -o ${WORK_DIR}/pc/consumer_static)
 run(${WORK_DIR}/pc/consumer_static)
 message(STATUS "pkg-config static: ${RUN_OUTPUT}")
 

@@ -12,29 +12,10 @@
 #include <string>
 
 #include "sky/fixtures.hpp"
+#include "support/cli_runner.hpp"
 
 namespace aclight {
 namespace {
-
-const std::string kCli = std::string(ACLIGHT_BINARY_DIR) + "/tools/aclight/aclight";
-
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = kCli + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 float as_float(const nlohmann::json& j) {
   return static_cast<float>(j.get<double>());
@@ -43,12 +24,12 @@ float as_float(const nlohmann::json& j) {
 class SkyCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kCli)) GTEST_SKIP() << "CLI not built: " << kCli;
+    if (!test::cli_built()) GTEST_SKIP() << "CLI not built: " << test::cli_path();
   }
 };
 
 TEST_F(SkyCli, SkyJsonIsTheNoonOfSunny) {
-  const CliRun r = run("sky builtin --t 0.5 --group 0 --json");
+  const test::CliRun r = test::run_cli("sky builtin --t 0.5 --group 0 --json");
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(as_float(j["t"]), 0.5f);
@@ -77,7 +58,7 @@ TEST_F(SkyCli, SkyJsonIsTheNoonOfSunny) {
 TEST_F(SkyCli, TimeJson) {
   // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has 4 groups:
   // (hash(100, 360, 15)·4) >> 32 = 2.
-  const CliRun r = run("time builtin --time 14478210 --json");
+  const test::CliRun r = test::run_cli("time builtin --time 14478210 --json");
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["year"], 15);
@@ -95,8 +76,8 @@ TEST_F(SkyCli, LightJsonRetailTerrainStraightUp) {
   // Noon of Sunny, N = (0, 0, 1): dot = Sz = 0.70845705; r = min(1, float(250/255·dot +
   // 0.35·230/255)) = 1; g = float(float(215/255)·dot + float(230/255)·0.35) = 0x3F69BB36; b =
   // 0x3F44FF1D; bytes trunc(·255) = 255, 232, 196.
-  const CliRun r =
-      run("light builtin --t 0.5 --group 0 --normal 0,0,1 --model retail-terrain --json");
+  const test::CliRun r =
+      test::run_cli("light builtin --t 0.5 --group 0 --normal 0,0,1 --model retail-terrain --json");
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(as_float(j["rgb"][0]), 1.0f);
@@ -106,21 +87,22 @@ TEST_F(SkyCli, LightJsonRetailTerrainStraightUp) {
 }
 
 TEST_F(SkyCli, BadArgumentsAreUsageErrors) {
-  EXPECT_EQ(run("sky builtin --json").code, 2);                   // neither --time nor --t
-  EXPECT_EQ(run("sky builtin --t 0.5 --time 3 --json").code, 2);  // both
-  EXPECT_EQ(run("sky builtin --t zero --json").code, 2);
-  EXPECT_EQ(run("light builtin --t 0.5 --normal 0,0 --model retail-terrain").code, 2);
-  EXPECT_EQ(run("light builtin --t 0.5 --normal 0,0,1 --model nope").code, 2);
-  EXPECT_EQ(run("sky builtin --t 0.5 --group 9").code, 1);  // the region has 4 groups
-  EXPECT_EQ(run("sky /nonexistent/region.json --t 0.5").code, 1);
-  EXPECT_TRUE(run("sky builtin --t 0.5 --group 9 --json").out.empty());  // nothing on stdout
+  EXPECT_EQ(test::run_cli("sky builtin --json").code, 2);  // neither --time nor --t
+  EXPECT_EQ(test::run_cli("sky builtin --t 0.5 --time 3 --json").code, 2);  // both
+  EXPECT_EQ(test::run_cli("sky builtin --t zero --json").code, 2);
+  EXPECT_EQ(test::run_cli("light builtin --t 0.5 --normal 0,0 --model retail-terrain").code, 2);
+  EXPECT_EQ(test::run_cli("light builtin --t 0.5 --normal 0,0,1 --model nope").code, 2);
+  EXPECT_EQ(test::run_cli("sky builtin --t 0.5 --group 9").code, 1);  // the region has 4 groups
+  EXPECT_EQ(test::run_cli("sky /nonexistent/region.json --t 0.5").code, 1);
+  EXPECT_TRUE(
+      test::run_cli("sky builtin --t 0.5 --group 9 --json").out.empty());  // nothing on stdout
 }
 
 TEST_F(SkyCli, CurvesWritesAPng) {
   const std::filesystem::path out =
       std::filesystem::path(ACLIGHT_BINARY_DIR) / "tests" / "sky" / "curves_test.png";
   std::filesystem::remove(out);
-  ASSERT_EQ(run("curves builtin --group 0 --width 900 -o " + out.string()).code, 0);
+  ASSERT_EQ(test::run_cli("curves builtin --group 0 --width 900 -o " + out.string()).code, 0);
   std::ifstream in(out, std::ios::binary);
   std::array<unsigned char, 24> head{};
   in.read(reinterpret_cast<char*>(head.data()), head.size());

@@ -12,71 +12,20 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args, bool keep_stderr = false) {
-  CliRun r;
-  const std::string cmd =
-      std::string(ACLIGHT_CLI) + " " + args + (keep_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-constexpr int kNoTerminal = -2;  // run_on_terminal: the system has no pseudo-terminals
-
-// Runs the CLI with stdin, stdout and stderr on a new pseudo-terminal (as a user at a shell) and
-// returns everything it wrote there.
-CliRun run_on_terminal(const std::string& args) {
-  CliRun r;
-  int master = -1;
-  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
-  if (pid < 0) {
-    r.code = kNoTerminal;
-    return r;
-  }
-  if (pid == 0) {
-    const std::string cmd = std::string(ACLIGHT_CLI) + " " + args;
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  std::array<char, 4096> buf{};
-  for (;;) {
-    const ssize_t n = read(master, buf.data(), buf.size());
-    if (n > 0) {
-      r.out.append(buf.data(), static_cast<std::size_t>(n));
-    } else if (n < 0 && errno == EINTR) {
-      continue;
-    } else {
-      break;  // EIO once the program has closed the terminal
-    }
-  }
-  close(master);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
 TEST(RelightWorldCliTest, ProgressBarOnATerminalOnly) {
   // On a terminal each stage draws a bar redrawn in place (carriage return + erase line) with
   // count, rate and ETA, ending on the full count; issue 6, docs/relight-world.md "Progress".
-  const CliRun tty = run_on_terminal(
+  const aclight::test::CliRun tty = aclight::test::run_cli_on_terminal(
       "relight-world --synthetic builtin --t 0.5 --size 12 --threads 2 "
       "--probe-mib 4 --repeats 0");
-  if (tty.code == kNoTerminal) GTEST_SKIP() << "forkpty: no pseudo-terminal on this system";
+  if (tty.code == aclight::test::kNoTerminal)
+    GTEST_SKIP() << "forkpty: no pseudo-terminal on this system";
   ASSERT_EQ(tty.code, 0) << tty.out;
   EXPECT_NE(tty.out.find("\r\x1b[K"), std::string::npos) << tty.out;
   for (const char* stage : {"generate", "decode", "geometry", "relight"}) {
@@ -86,14 +35,14 @@ TEST(RelightWorldCliTest, ProgressBarOnATerminalOnly) {
   EXPECT_NE(tty.out.find("blocks/s"), std::string::npos);
   EXPECT_NE(tty.out.find("ETA"), std::string::npos);
   // With --json, even on a terminal, only the JSON object is written.
-  const CliRun json = run_on_terminal(
+  const aclight::test::CliRun json = aclight::test::run_cli_on_terminal(
       "relight-world --synthetic builtin --t 0.5 --size 12 --probe-mib 4 --repeats 0 --json");
   ASSERT_EQ(json.code, 0) << json.out;
   EXPECT_EQ(json.out.find("\x1b[K"), std::string::npos) << json.out;
   EXPECT_EQ(nlohmann::json::parse(json.out)["blocks"], 144);
   // Not a terminal (a pipe): no bar either.
-  const CliRun piped =
-      run("relight-world --synthetic builtin --t 0.5 --size 12 --probe-mib 4", true);
+  const aclight::test::CliRun piped = aclight::test::run_cli(
+      "relight-world --synthetic builtin --t 0.5 --size 12 --probe-mib 4 2>&1");
   ASSERT_EQ(piped.code, 0);
   EXPECT_EQ(piped.out.find("\x1b[K"), std::string::npos) << piped.out;
   EXPECT_NE(piped.out.find("relight tick"), std::string::npos) << piped.out;
@@ -103,13 +52,14 @@ TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
   const fs::path dir = fs::temp_directory_path() / "aclight_relight_world_cli_test";
   fs::create_directories(dir);
   const std::string out = (dir / "lighting.bin").string();
-  // stderr kept in the same stream: with --json nothing but the object may appear (no progress).
-  CliRun r = run(
+  // With --json nothing but the object may appear: stdout is the object, stderr is empty (no
+  // progress).
+  aclight::test::CliRun r = aclight::test::run_cli(
       "relight-world --synthetic builtin --t 0.5 --size 4 --threads 2 --probe-mib 4 --repeats 3 "
       "--json -o " +
-          out,
-      true);
-  ASSERT_EQ(r.code, 0) << r.out;
+      out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["blocks"], 16);
   EXPECT_EQ(j["vertices"], 16 * 81);
@@ -134,14 +84,19 @@ TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
   std::vector<double> ticks{j["relight_passes"][1], j["relight_passes"][2], j["relight_passes"][3]};
   std::sort(ticks.begin(), ticks.end());
   EXPECT_EQ(j["relight_tick"]["median_seconds"].get<double>(), ticks[1]);
-  EXPECT_EQ(run("relight-world --synthetic builtin --t 0.5 --repeats 1001").code, 2);
+  EXPECT_EQ(aclight::test::run_cli("relight-world --synthetic builtin --t 0.5 --repeats 1001").code,
+            2);
   // docs/relight-world.md: 32 + blocks × 328 bytes.
   EXPECT_EQ(j["output_bytes"], 32 + 16 * 328);
   EXPECT_EQ(fs::file_size(out), 32u + 16 * 328);
 
-  EXPECT_EQ(run("relight-world builtin --t 0.5").code, 2);  // no CELL.dat and no --synthetic
-  EXPECT_EQ(run("relight-world " + (dir / "missing.dat").string() + " builtin --t 0.5").code, 1);
-  EXPECT_NE(run("relight-world --synthetic builtin").code, 0);  // no moment
+  EXPECT_EQ(aclight::test::run_cli("relight-world builtin --t 0.5").code,
+            2);  // no CELL.dat and no --synthetic
+  EXPECT_EQ(
+      aclight::test::run_cli("relight-world " + (dir / "missing.dat").string() + " builtin --t 0.5")
+          .code,
+      1);
+  EXPECT_NE(aclight::test::run_cli("relight-world --synthetic builtin").code, 0);  // no moment
   fs::remove_all(dir);
 }
 
