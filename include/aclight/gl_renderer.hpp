@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "aclight/export.hpp"
 #include "aclight/gl_camera.hpp"
 #include "aclight/gl_context.hpp"
 #include "aclight/image.hpp"
@@ -35,20 +36,20 @@ struct TerrainScene {
   int viewer_block_x = -1, viewer_block_y = -1;  // kRetail: the block the rings centre on
 };
 // Full-resolution blocks (poly size 1) for each landblock, with `height_table`.
-TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
-                                std::span<const float, 256> height_table);
+ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                            std::span<const float, 256> height_table);
 // Each landblock generated as retail generates it for a viewer in block (vx, vy)
 // (lod_orient: the LOD rings with TransAdjust seams, each block lit from its own, coarse, normals),
 // or at full resolution under LodMode::kFull. Under kRetail, blocks outside the 11 × 11 window
 // are left out, as retail has them unloaded.
-TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
-                                std::span<const float, 256> height_table, LodMode mode,
-                                int viewer_block_x, int viewer_block_y);
+ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                            std::span<const float, 256> height_table, LodMode mode,
+                                            int viewer_block_x, int viewer_block_y);
 
 enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
 // A flat albedo per terrain type (bits 2–6 of the terrain word; docs/terrain.md): greens for
 // grass, browns for dirt, greys for rock, blues for water, white for snow. Not retail textures.
-Color8 terrain_albedo(int terrain_type);
+ACLIGHT_API Color8 terrain_albedo(int terrain_type);
 
 // What is drawn behind the terrain (docs/gpu.md "Sky"). Retail clears the frame to black and
 // draws the sky objects of the day group over it (the sky pass, from portal assets).
@@ -72,7 +73,7 @@ struct TerrainRenderSettings {
 };
 
 // Uploads a scene once and renders frames of it into an offscreen framebuffer.
-class TerrainRenderer {
+class ACLIGHT_API TerrainRenderer {
  public:
   static Result<std::unique_ptr<TerrainRenderer>> create(GlContext& context,
                                                          const TerrainScene& scene, int width,
@@ -91,8 +92,8 @@ class TerrainRenderer {
 };
 
 // One frame to an image: create + draw + read_image.
-Result<RgbaImage> render_terrain(GlContext& context, const TerrainScene& scene,
-                                 const AtmosphereSnapshot& snapshot,
-                                 const TerrainRenderSettings& settings);
+ACLIGHT_API Result<RgbaImage> render_terrain(GlContext& context, const TerrainScene& scene,
+                                             const AtmosphereSnapshot& snapshot,
+                                             const TerrainRenderSettings& settings);
 
 }  // namespace aclight
