@@ -107,6 +107,27 @@ TEST(GlCliTests, BadArgumentsFailCleanly) {
   }
 }
 
+TEST(GlCliTests, SkyNoneIsBlackAndGradientIsNot) {
+  // The default, --sky none, is retail's black clear; --sky gradient (non-retail) paints the
+  // background from the fog colour.
+  ACLIGHT_REQUIRE_GL(ctx);
+  const std::string out = std::string(ACLIGHT_TEST_TMP) + "/sky.png";
+  const std::string base =
+      "render builtin --blocks 2 --view perspective --size 64x36 --t 0.5 --group 0 -o \"" + out +
+      "\"";
+  for (const char* sky : {"", " --sky none", " --sky gradient"}) {
+    ASSERT_EQ(run(base + sky), 0) << sky;
+    auto img = read_png_rgba(out);
+    ASSERT_TRUE(img.ok());
+    const std::uint8_t* p = img->rgba.data();  // top-left pixel: sky
+    if (std::string(sky) == " --sky gradient") {
+      EXPECT_GT(p[0] + p[1] + p[2], 0) << sky;
+    } else {
+      EXPECT_EQ(p[0] + p[1] + p[2], 0) << sky;
+    }
+  }
+}
+
 TEST(GlCliTests, LodRetailDiffersFromFull) {
   // 11 × 11 builtin blocks around 0x5555: the rings coarsen the outer blocks (other slopes, other
   // colours); full resolution is the old picture.

@@ -135,6 +135,43 @@ TEST(GlFogTests, TopDownFlatWhiteThroughBlackFogIsTheRadialFormula) {
   EXPECT_EQ(not_white, 0);
 }
 
+TEST(GlFogTests, StraightDownHasNorthUpAndEastRight) {
+  // DESIGN.md: looking straight down, +y is up in the image. 2 × 2 flat blocks, only the
+  // north-west one (block (0, 1)) snow (terrain type 15), the rest grassland (1): from above the
+  // centre, the top-left quadrant is the snow albedo and the others green.
+  ACLIGHT_REQUIRE_GL(ctx);
+  std::vector<Landblock> blocks;
+  for (int bx = 0; bx < 2; ++bx) {
+    for (int by = 0; by < 2; ++by) {
+      Landblock lb;
+      lb.id = landblock_id(0x40 + bx, 0x40 + by);
+      const int type = bx == 0 && by == 1 ? 15 : 1;
+      lb.terrain.fill(static_cast<std::uint16_t>(type << 2));
+      blocks.push_back(lb);
+    }
+  }
+  std::array<float, 256> table{};
+  const TerrainScene scene = make_terrain_scene(blocks, table);
+  AtmosphereSnapshot snap;
+  snap.amb_bright = 1.0f;  // lit white: the pixel is the albedo
+  snap.amb_color_raw = Color8{255, 255, 255, 255};
+  TerrainRenderSettings settings;
+  settings.width = settings.height = 64;
+  settings.camera =
+      Camera::look_at(Vec3{192.0f, 192.0f, 200.0f}, Vec3{192.0f, 192.0f, 0.0f}, 67.5f, 1.0f);
+  auto img = render_terrain(*ctx, scene, snap, settings);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  const Color8 snow = terrain_albedo(15), grass = terrain_albedo(1);
+  const auto px = [&](int c, int r) {
+    const std::uint8_t* p = &img->rgba[(static_cast<std::size_t>(r) * 64 + c) * 4];
+    return Color8{p[0], p[1], p[2], 255};
+  };
+  EXPECT_EQ(px(16, 16), snow);   // top left: north-west
+  EXPECT_EQ(px(48, 16), grass);  // top right: north-east
+  EXPECT_EQ(px(16, 48), grass);  // bottom left: south-west
+  EXPECT_EQ(px(48, 48), grass);
+}
+
 TEST(GlFogTests, ClearColourIsBlack) {
   // Looking level over flat ground: the upper half of the image is sky, which retail clears to
   // black whatever the fog colour.
