@@ -112,7 +112,10 @@ Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs&
   if (args.terrain == "builtin" || args.terrain == "flat") {
     auto area = area_from(args, args.terrain == "flat" ? 2 : builtin_terrain_area().blocks);
     if (!area) return area.error();
-    const auto table = terrain_height_table(region);
+    // flat is level ground at z = 0 (DESIGN.md "Camera and drawing flags"): every height index
+    // is 0 and reads a table whose entries are all 0, whatever the region's table[0] is.
+    const auto table =
+        args.terrain == "flat" ? std::array<float, 256>{} : terrain_height_table(region);
     auto blocks = args.terrain == "flat" ? flat_terrain(*area) : builtin_terrain(*area, table);
     if (!blocks) return blocks.error();
     return scene_of(*blocks, table, args, *area, viewer);
