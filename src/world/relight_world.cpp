@@ -4,8 +4,8 @@
 //             as the dat would hold it, so both sources decode the same bytes)
 //   decode    decode_landblock (ac-formats §4.2)
 //   geometry  build_terrain_block at poly size 1, or at the LOD of the block's ring around the
-//             viewer block (spec retail-behaviour §4.3–§4.9 steps 1–2); only the vertex normals
-//             are kept, in one array (81 per block at poly size 1)
+//             viewer block (CLandBlockStruct::generate, calc_lighting; docs/terrain.md); only the
+//             vertex normals are kept, in one array (81 per block at poly size 1)
 //   relight   one make_frame_lighting, then light_vertices over every normal into bytes
 //             (spec §4.9 step 4, §4.10 item 3)
 #include <algorithm>

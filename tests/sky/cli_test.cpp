@@ -76,7 +76,8 @@ TEST_F(SkyCli, SkyJsonIsTheNoonOfSunny) {
 
 TEST_F(SkyCli, TimeJson) {
   // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has Dereth's 20
-  // groups: x = hash(100, 360, 15) = 0x8200928A (python3, spec §2.3), (x·20) >> 32 = 10, "Clear".
+  // groups: x = hash(100, 360, 15) = 0x8200928A (python3, SkyDesc::CalcPresentDayGroup), (x·20) >>
+  // 32 = 10, "Clear".
   const CliRun r = run("time builtin --time 14478210 --json");
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);
