@@ -68,6 +68,16 @@ int run(const RenderArgs& a) {
     if (!viewer && a.terrain.lod == "retail")
       return fail("--lod retail: the --eye point lies outside the 255 x 255 landblock grid");
   }
+  if (!viewer && a.view == "perspective" && a.terrain.lod == "retail") {
+    // The rings centre on the viewer: the block under perspective_view's eye, found from the
+    // full-resolution scene (the camera depends only on its extent).
+    TerrainArgs full = a.terrain;
+    full.lod = "full";
+    auto probe = load_terrain_scene(*region, full);
+    if (!probe) return fail(probe.error());
+    const Camera c = Camera::perspective_view(*probe, float(size.first) / float(size.second));
+    viewer = block_of(probe->origin_x + c.eye.x, probe->origin_y + c.eye.y);
+  }
   auto scene = load_terrain_scene(*region, a.terrain, viewer);
   if (!scene) return fail(scene.error());
   auto ctx = GlContext::create();

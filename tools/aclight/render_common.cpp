@@ -23,8 +23,9 @@ void add_terrain_options(CLI::App& app, TerrainArgs& args) {
   app.add_option("--blocks", args.blocks,
                  "landblocks per side (default 4 for builtin, 2 for a dat)");
   app.add_option("--lod", args.lod,
-                 "retail (LOD rings around the viewer's block: the --eye block, else the "
-                 "area's centre) or full (every block at full resolution)")
+                 "retail (LOD rings around the viewer's block: the --eye block, the "
+                 "perspective view's eye block, or the area's centre for the top view) or full "
+                 "(every block at full resolution)")
       ->capture_default_str();
 }
 
