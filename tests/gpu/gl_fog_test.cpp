@@ -126,6 +126,19 @@ TEST(GlFogTests, TopDownFlatWhiteThroughBlackFogIsTheRadialFormula) {
   EXPECT_GT(hi - lo, 150);
   std::printf("top-down fog: worst %d/255, pixel range %d..%d\n", worst, lo, hi);
 
+  // Keyframes that stop flagging fog leave FOGENABLE on with the held range (LScape::UseTime):
+  // the same picture.
+  AtmosphereSnapshot held = snap;
+  held.fog.enabled = false;
+  auto same = render_terrain(*ctx, scene, held, settings);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->rgba, img->rgba);
+  // No tick yet (fog_on false): no fog.
+  held.fog_on = false;
+  auto none = render_terrain(*ctx, scene, held, settings);
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none->rgba[0], 255);
+
   // The player's "Disable distance fog": every pixel is the lit white.
   settings.fog = false;
   auto off = render_terrain(*ctx, scene, snap, settings);
