@@ -41,6 +41,13 @@ TEST(PaletteCode, ReadsCornerWordsOfTheBlock) {
   l.terrain[Landblock::index(4, 6)] = word(kDirt);
   l.terrain[Landblock::index(2, 6)] = word(kGrass);
   EXPECT_EQ(palette_code(l, 1, 2, 4), 0x40008501u);
+  // One cell per side (vertex step 8): the block's four corner vertices.
+  Landblock one;
+  one.terrain[Landblock::index(0, 0)] = word(kGrass);
+  one.terrain[Landblock::index(8, 0)] = word(kGrass);
+  one.terrain[Landblock::index(8, 8)] = word(kDirt);
+  one.terrain[Landblock::index(0, 8)] = word(kDirt);
+  EXPECT_EQ(palette_code(one, 0, 0, 1), 0x40008508u);
   EXPECT_EQ(pcode_size_for(8), 1u);
   for (int c : {4, 2, 1}) EXPECT_EQ(pcode_size_for(c), 4u);
 }
