@@ -56,16 +56,10 @@ TEST_F(SkyCli, SkyJsonIsTheNoonOfSunny) {
 }
 
 TEST_F(SkyCli, TimeJson) {
-<<<<<<< HEAD
   // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has Dereth's 20
   // groups: x = hash(100, 360, 15) = 0x8200928A (python3, SkyDesc::CalcPresentDayGroup), (x·20) >>
   // 32 = 10, "Clear".
-  const CliRun r = run("time builtin --time 14478210 --json");
-=======
-  // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has 4 groups:
-  // (hash(100, 360, 15)·4) >> 32 = 2.
   const test::CliRun r = test::run_cli("time builtin --time 14478210 --json");
->>>>>>> main
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["year"], 15);
@@ -95,26 +89,15 @@ TEST_F(SkyCli, LightJsonRetailTerrainStraightUp) {
 }
 
 TEST_F(SkyCli, BadArgumentsAreUsageErrors) {
-<<<<<<< HEAD
-  EXPECT_EQ(run("sky builtin --json").code, 2);                   // neither --time nor --t
-  EXPECT_EQ(run("sky builtin --t 0.5 --time 3 --json").code, 2);  // both
-  EXPECT_EQ(run("sky builtin --t zero --json").code, 2);
-  EXPECT_EQ(run("light builtin --t 0.5 --normal 0,0 --model retail-terrain").code, 2);
-  EXPECT_EQ(run("light builtin --t 0.5 --normal 0,0,1 --model nope").code, 2);
-  EXPECT_EQ(run("sky builtin --t 0.5 --group 20").code, 1);  // the region has 20 groups
-  EXPECT_EQ(run("sky /nonexistent/region.json --t 0.5").code, 1);
-  EXPECT_TRUE(run("sky builtin --t 0.5 --group 20 --json").out.empty());  // nothing on stdout
-=======
   EXPECT_EQ(test::run_cli("sky builtin --json").code, 2);  // neither --time nor --t
   EXPECT_EQ(test::run_cli("sky builtin --t 0.5 --time 3 --json").code, 2);  // both
   EXPECT_EQ(test::run_cli("sky builtin --t zero --json").code, 2);
   EXPECT_EQ(test::run_cli("light builtin --t 0.5 --normal 0,0 --model retail-terrain").code, 2);
   EXPECT_EQ(test::run_cli("light builtin --t 0.5 --normal 0,0,1 --model nope").code, 2);
-  EXPECT_EQ(test::run_cli("sky builtin --t 0.5 --group 9").code, 1);  // the region has 4 groups
+  EXPECT_EQ(test::run_cli("sky builtin --t 0.5 --group 20").code, 1);  // the region has 20 groups
   EXPECT_EQ(test::run_cli("sky /nonexistent/region.json --t 0.5").code, 1);
   EXPECT_TRUE(
-      test::run_cli("sky builtin --t 0.5 --group 9 --json").out.empty());  // nothing on stdout
->>>>>>> main
+      test::run_cli("sky builtin --t 0.5 --group 20 --json").out.empty());  // nothing on stdout
 }
 
 TEST_F(SkyCli, CurvesWritesAPng) {
