@@ -12,32 +12,11 @@
 #include "aclight/landblock.hpp"
 #include "aclight/load_region.hpp"
 #include "aclight/texture.hpp"
+#include "support/cli_runner.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
-
-#ifdef ACLIGHT_CLI
-const std::string kCli = ACLIGHT_CLI;
-#else
-const std::string kCli;
-#endif
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CliRun run(const test::TempDir& dir, const std::string& args) {
-  const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-  CliRun r;
-  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-  auto o = test::read_bytes(out), e = test::read_bytes(err);
-  r.out.assign(o.begin(), o.end());
-  r.err.assign(e.begin(), e.end());
-  return r;
-}
 
 std::uint16_t word(std::uint32_t type, std::uint32_t road = 0) {
   return static_cast<std::uint16_t>((type << 2) | road);
@@ -46,7 +25,7 @@ std::uint16_t word(std::uint32_t type, std::uint32_t road = 0) {
 class CliTerrainTexture : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
     Region region = builtin_region();
     TexMerge& m = region.terrain->land_surf.tex_merge;
     m.base_tex_size = 16;  // 8 x 8 sources tiled 2 x 2, 8 x 8 alpha maps (replicate, up = 2)
@@ -94,9 +73,9 @@ class CliTerrainTexture : public ::testing::Test {
 };
 
 TEST_F(CliTerrainTexture, JsonChoicesOfACell) {
-  CliRun r = run(
-      dir_, "terrain-texture " + portal_ + " --landblock " + cell_ + " 0xA9B4 --cell 3,5 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r = test::run_cli("terrain-texture " + portal_ + " --landblock " + cell_ +
+                                 " 0xA9B4 --cell 3,5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j, nlohmann::json::parse(R"({"pcode": "0x14108508", "base": 1,
       "overlays": [{"terrain": 8, "code": 12, "map": 0, "rotation": 3}],
@@ -106,8 +85,8 @@ TEST_F(CliTerrainTexture, JsonChoicesOfACell) {
 
 TEST_F(CliTerrainTexture, WritesTheMergedTexture) {
   const std::string png = dir_.file("cell.png");
-  CliRun r = run(dir_, "terrain-texture " + portal_ + " --pcode 0x14108508 -o " + png);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r = test::run_cli("terrain-texture " + portal_ + " --pcode 0x14108508 -o " + png);
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("0x14108508"), std::string::npos) << r.out;
   auto img = read_png_rgba(png);
   ASSERT_TRUE(img.ok()) << img.error().message;
@@ -123,9 +102,9 @@ TEST_F(CliTerrainTexture, WritesTheMergedTexture) {
 
 TEST_F(CliTerrainTexture, ContactSheetOfALandblock) {
   const std::string sheet = dir_.file("sheet.png");
-  CliRun r = run(dir_, "terrain-texture " + portal_ + " --landblock " + cell_ +
-                           " 0xA9B4 --contact-sheet " + sheet + " --json --tile 16");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r = test::run_cli("terrain-texture " + portal_ + " --landblock " + cell_ +
+                                 " 0xA9B4 --contact-sheet " + sheet + " --json --tile 16");
+  ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   // Distinct codes of the block: all-grass, and the cells touching vertices (3,5), (4,6), (3,6).
   int cells = 0;
@@ -138,33 +117,34 @@ TEST_F(CliTerrainTexture, ContactSheetOfALandblock) {
 TEST_F(CliTerrainTexture, BuiltinLandscapeWithSyntheticTextures) {
   // No retail file: the builtin region, a block of the builtin landscape, synthetic textures.
   const std::string sheet = dir_.file("builtin.png");
-  CliRun r = run(dir_, "terrain-texture builtin --landblock builtin 0xA9B4 --contact-sheet " +
-                           sheet + " --json --tile 32");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::CliRun r =
+      test::run_cli("terrain-texture builtin --landblock builtin 0xA9B4 --contact-sheet " + sheet +
+                    " --json --tile 32");
+  ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const auto& c : j["codes"]) EXPECT_TRUE(c["built"].get<bool>()) << c;
   EXPECT_TRUE(read_png_rgba(sheet).ok());
   const std::string png = dir_.file("one.png");
-  r = run(dir_, "terrain-texture builtin --pcode 0x1000A1F4 -o " + png);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("terrain-texture builtin --pcode 0x1000A1F4 -o " + png);
+  ASSERT_EQ(r.code, 0) << r.err;
   auto img = read_png_rgba(png);
   ASSERT_TRUE(img.ok());
   EXPECT_EQ(img->width, 256);
 }
 
 TEST_F(CliTerrainTexture, ErrorsAreClear) {
-  CliRun r = run(dir_, "terrain-texture " + portal_);
-  EXPECT_EQ(r.exit_code, 2);
+  test::CliRun r = test::run_cli("terrain-texture " + portal_);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--pcode"), std::string::npos) << r.err;
-  r = run(dir_, "terrain-texture " + portal_ + " --landblock " + cell_ + " 0xA9B4 --cell 8,0");
-  EXPECT_EQ(r.exit_code, 2);
-  r = run(dir_, "terrain-texture " + portal_ + " --landblock " + cell_ + " 0x0101 --cell 0,0");
-  EXPECT_EQ(r.exit_code, 1);
+  r = test::run_cli("terrain-texture " + portal_ + " --landblock " + cell_ + " 0xA9B4 --cell 8,0");
+  EXPECT_EQ(r.code, 2);
+  r = test::run_cli("terrain-texture " + portal_ + " --landblock " + cell_ + " 0x0101 --cell 0,0");
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("0x0101FFFF"), std::string::npos) << r.err;
   // A texture missing from the portal names its id.
-  r = run(dir_, "terrain-texture builtin --portal " + cell_ + " --pcode 0x10008508 -o " +
+  r = test::run_cli("terrain-texture builtin --portal " + cell_ + " --pcode 0x10008508 -o " +
                     dir_.file("x.png"));
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("0x05F00001"), std::string::npos) << r.err;
 }
 

@@ -21,57 +21,37 @@
 #include "aclight/surface.hpp"
 #include "aclight/synthetic_assets.hpp"
 #include "aclight/texture.hpp"
+#include "support/cli_runner.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
-
-#ifdef ACLIGHT_CLI
-const std::string kCli = ACLIGHT_CLI;
-#else
-const std::string kCli;
-#endif
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CliRun run(const test::TempDir& dir, const std::string& args) {
-  const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-  CliRun r;
-  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-  auto o = test::read_bytes(out), e = test::read_bytes(err);
-  r.out.assign(o.begin(), o.end());
-  r.err.assign(e.begin(), e.end());
-  return r;
-}
 
 using Json = nlohmann::ordered_json;
 
 class SynthAssetsCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
-    const CliRun r = run(dir_, "synth assets -o " + dir_.file("out"));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
+    const test::CliRun r = test::run_cli("synth assets -o " + dir_.file("out"));
+    ASSERT_EQ(r.code, 0) << r.err;
     portal_ = dir_.file("out/client_portal.dat");
     cell_ = dir_.file("out/client_cell_1.dat");
   }
 
   std::vector<std::uint32_t> ls(const std::string& dat, const std::string& type = "") {
-    const CliRun r = run(dir_, "ls " + dat + " --json" + (type.empty() ? "" : " --type " + type));
-    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const test::CliRun r =
+        test::run_cli("ls " + dat + " --json" + (type.empty() ? "" : " --type " + type));
+    EXPECT_EQ(r.code, 0) << r.err;
     std::vector<std::uint32_t> ids;
     const Json j = Json::parse(r.out);
     for (const auto& rec : j["records"]) ids.push_back(rec["id"].get<std::uint32_t>());
     return ids;
   }
   Json show(const std::string& dat, std::uint32_t id) {
-    const CliRun r = run(dir_, "show " + dat + " " + format_record_id(id) + " --json");
-    EXPECT_EQ(r.exit_code, 0) << format_record_id(id) << ": " << r.err;
-    return r.exit_code == 0 ? Json::parse(r.out) : Json{};
+    const test::CliRun r = test::run_cli("show " + dat + " " + format_record_id(id) + " --json");
+    EXPECT_EQ(r.code, 0) << format_record_id(id) << ": " << r.err;
+    return r.code == 0 ? Json::parse(r.out) : Json{};
   }
 
   test::TempDir dir_;
@@ -200,9 +180,9 @@ TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
   for (const char* type : {"render_surface", "surface_texture", "surface"}) {
     for (std::uint32_t id : ls(portal_, type)) {
       const std::string png = dir_.file("t.png");
-      const CliRun r =
-          run(dir_, "extract " + portal_ + " " + format_record_id(id) + " --png " + png);
-      ASSERT_EQ(r.exit_code, 0) << format_record_id(id) << ": " << r.err;
+      const test::CliRun r =
+          test::run_cli("extract " + portal_ + " " + format_record_id(id) + " --png " + png);
+      ASSERT_EQ(r.code, 0) << format_record_id(id) << ": " << r.err;
       auto img = read_png_rgba(png);
       ASSERT_TRUE(img.ok()) << format_record_id(id);
       const std::uint32_t tex = id & 0xFFFF;
@@ -222,9 +202,9 @@ TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
   // The green moon's P8 texel (0, 0) is index 0: transparent through its clipmap Surface, palette
   // entry 0 with the alpha forced to 255 as a bare RenderSurface.
   const std::string png = dir_.file("moon.png");
-  ASSERT_EQ(run(dir_, "extract " + portal_ + " 0x0800A002 --png " + png).exit_code, 0);
+  ASSERT_EQ(test::run_cli("extract " + portal_ + " 0x0800A002 --png " + png).code, 0);
   EXPECT_EQ(read_png_rgba(png)->rgba[3], 0);
-  ASSERT_EQ(run(dir_, "extract " + portal_ + " 0x0600A002 --png " + png).exit_code, 0);
+  ASSERT_EQ(test::run_cli("extract " + portal_ + " 0x0600A002 --png " + png).code, 0);
   EXPECT_EQ(read_png_rgba(png)->rgba[3], 255);
 }
 
@@ -234,22 +214,24 @@ TEST_F(SynthAssetsCli, EveryRecordExtractsItsBytes) {
     ASSERT_TRUE(file.ok());
     for (std::uint32_t id : ls(dat)) {
       const std::string out = dir_.file("rec.bin");
-      const CliRun r = run(dir_, "extract " + dat + " " + format_record_id(id) + " -o " + out);
-      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const test::CliRun r =
+          test::run_cli("extract " + dat + " " + format_record_id(id) + " -o " + out);
+      ASSERT_EQ(r.code, 0) << r.err;
       EXPECT_EQ(test::read_bytes(out), *file->read(id)) << format_record_id(id);
     }
   }
 }
 
 TEST_F(SynthAssetsCli, ContactSheetHoldsEveryTexture) {
-  const CliRun r = run(dir_, "extract " + portal_ + " --contact-sheet " + dir_.file("sheet.png"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::CliRun r =
+      test::run_cli("extract " + portal_ + " --contact-sheet " + dir_.file("sheet.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("17 textures"), std::string::npos) << r.err;
 }
 
 TEST_F(SynthAssetsCli, CompressedOutputReadsTheSameAndBadDirectoriesFail) {
-  const CliRun z = run(dir_, "synth assets --compress -o " + dir_.file("z"));
-  ASSERT_EQ(z.exit_code, 0) << z.err;
+  const test::CliRun z = test::run_cli("synth assets --compress -o " + dir_.file("z"));
+  ASSERT_EQ(z.code, 0) << z.err;
   auto plain = DatFile::open(portal_);
   auto packed = DatFile::open(dir_.file("z/client_portal.dat"));
   ASSERT_TRUE(plain.ok() && packed.ok());
@@ -261,8 +243,8 @@ TEST_F(SynthAssetsCli, CompressedOutputReadsTheSameAndBadDirectoriesFail) {
   }
   // A directory below a plain file cannot be made: exit 1, the path in the message.
   test::write_bytes(dir_.file("file"), {1, 2, 3});
-  const CliRun bad = run(dir_, "synth assets -o " + dir_.file("file") + "/sub");
-  EXPECT_EQ(bad.exit_code, 1);
+  const test::CliRun bad = test::run_cli("synth assets -o " + dir_.file("file") + "/sub");
+  EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find(dir_.file("file") + "/sub"), std::string::npos) << bad.err;
 }
 
