@@ -26,7 +26,7 @@ void check_render_surface_pixels(std::uint32_t id, const RenderSurface& surface,
   const bool indexed = pixel_format_is_indexed(surface.format);
   if (indexed) {
     const std::uint64_t at = kRenderSurfaceDataOffset + surface.data.size();
-    const std::string what = "render_surface record " + format_record_id(id) +
+    const std::string what = "render surface record " + format_record_id(id) +
                              ": its default palette " +
                              format_record_id(surface.default_palette_id) + " (at byte offset " +
                              std::to_string(at) + ")";
