@@ -2,36 +2,24 @@
 // --json contract (types [{type, count, decoded, round_trip, failed, bytes, seconds}], failures
 // [{id, type, offset, message}]), nothing on stderr through a pipe, --type and --fail-fast.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "check/check_fixtures.hpp"
+#include "support/cli_runner.hpp"
 
 namespace aclight {
 namespace {
 
 using nlohmann::json;
 
-const std::string kCli = std::string(ACLIGHT_BINARY_DIR) + "/tools/aclight/aclight";
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& p) {
-  auto b = test::read_bytes(p);
-  return std::string(b.begin(), b.end());
-}
+using test::CliRun;
 
 class CheckCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
     good_ = dir_.file("portal.dat");
     bad_ = dir_.file("portal_bad.dat");
     cell_bad_ = dir_.file("cell_bad.dat");
@@ -40,14 +28,10 @@ class CheckCli : public ::testing::Test {
     test::write_bytes(cell_bad_, test::corrupt_cell_dat(cell_want_));
   }
 
-  // stdout and stderr go to files: neither is a terminal, as through a pipe.
+  // stdout and stderr are pipes, not terminals; a crash would show as `signalled`.
   CliRun run(const std::string& args) {
-    const std::string out = dir_.file("stdout"), err = dir_.file("stderr");
-    const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-    CliRun r;
-    if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-    r.out = slurp(out);
-    r.err = slurp(err);
+    CliRun r = test::run_cli(args);
+    EXPECT_FALSE(r.signalled) << args;
     return r;
   }
 
@@ -78,7 +62,7 @@ void expect_contract(const json& j) {
 
 TEST_F(CheckCli, GoodPortalDatExitsZero) {
   CliRun r = run("check " + good_ + " --json");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // no progress bar through a pipe
   const json j = json::parse(r.out);
   expect_contract(j);
@@ -96,7 +80,7 @@ TEST_F(CheckCli, GoodPortalDatExitsZero) {
   EXPECT_EQ(j["kind"], "portal");
 
   CliRun table = run("check " + good_);
-  EXPECT_EQ(table.exit_code, 0);
+  EXPECT_EQ(table.code, 0);
   EXPECT_EQ(table.err, "");
   EXPECT_NE(table.out.find("type"), std::string::npos);
   EXPECT_NE(table.out.find("round_trip"), std::string::npos);
@@ -106,7 +90,7 @@ TEST_F(CheckCli, GoodPortalDatExitsZero) {
 
 TEST_F(CheckCli, CorruptPortalDatListsExactlyTheInjectedFailures) {
   CliRun r = run("check " + bad_ + " --json --jobs 2");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(r.err, "");
   const json j = json::parse(r.out);
   expect_contract(j);
@@ -121,7 +105,7 @@ TEST_F(CheckCli, CorruptPortalDatListsExactlyTheInjectedFailures) {
   }
   // The table is still printed, then the failures.
   CliRun table = run("check " + bad_);
-  EXPECT_EQ(table.exit_code, 1);
+  EXPECT_EQ(table.code, 1);
   EXPECT_NE(table.out.find("gfxobj"), std::string::npos);
   EXPECT_NE(table.out.find("failures (" + std::to_string(want_.size()) + "):"), std::string::npos);
   for (const auto& e : want_) EXPECT_NE(table.out.find(format_record_id(e.id)), std::string::npos);
@@ -129,7 +113,7 @@ TEST_F(CheckCli, CorruptPortalDatListsExactlyTheInjectedFailures) {
 
 TEST_F(CheckCli, CorruptCellDat) {
   CliRun r = run("check " + cell_bad_ + " --json");
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.code, 1);
   const json j = json::parse(r.out);
   expect_contract(j);
   ASSERT_EQ(j["failures"].size(), cell_want_.size());
@@ -141,9 +125,9 @@ TEST_F(CheckCli, CorruptCellDat) {
 
 TEST_F(CheckCli, SynthWorld) {
   const std::string world = dir_.file("world.dat");
-  ASSERT_EQ(run("synth world --blocks 4 -o " + world).exit_code, 0);
+  ASSERT_EQ(run("synth world --blocks 4 -o " + world).code, 0);
   CliRun r = run("check " + world + " --json");
-  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.code, 0);
   const json j = json::parse(r.out);
   expect_contract(j);
   ASSERT_EQ(j["types"].size(), 1u);
@@ -155,7 +139,7 @@ TEST_F(CheckCli, SynthWorld) {
 
 TEST_F(CheckCli, TypeAndFailFast) {
   CliRun r = run("check " + bad_ + " --json --type setup");
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.code, 1);
   json j = json::parse(r.out);
   ASSERT_EQ(j["types"].size(), 1u);
   EXPECT_EQ(j["types"][0]["type"], "setup");
@@ -164,10 +148,10 @@ TEST_F(CheckCli, TypeAndFailFast) {
   EXPECT_EQ(j["failures"][0]["id"], "0x02000002");
 
   r = run("check " + bad_ + " --json --type environment");
-  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.code, 0);
 
   r = run("check " + bad_ + " --json --fail-fast --jobs 1");
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.code, 1);
   j = json::parse(r.out);
   ASSERT_EQ(j["failures"].size(), 1u);
   EXPECT_EQ(j["failures"][0]["id"], "0x01000002");
@@ -175,22 +159,17 @@ TEST_F(CheckCli, TypeAndFailFast) {
 }
 
 TEST_F(CheckCli, ProgressBarOnlyOnATerminal) {
-  // script(1) runs the command on a pseudo-terminal: stderr is a terminal there.
-  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
-  const std::string log = dir_.file("tty.log");
-  const int st = std::system(
-      ("script -qec '" + kCli + " check " + good_ + "' " + log + " >/dev/null 2>&1 </dev/null")
-          .c_str());
-  ASSERT_TRUE(WIFEXITED(st));
-  EXPECT_EQ(WEXITSTATUS(st), 0);
-  const std::string tty = slurp(log);
-  EXPECT_NE(tty.find("check ["), std::string::npos) << tty;
-  EXPECT_NE(tty.find("records/s  ETA"), std::string::npos);
-  EXPECT_NE(tty.find("\x1b[K"), std::string::npos);  // the bar is erased before the table
-  EXPECT_NE(tty.find("every record decodes"), std::string::npos);
-  // Not a terminal: no bar (the other tests check stderr is empty).
-  CliRun piped = run("check " + good_);
-  EXPECT_EQ(piped.err.find("check ["), std::string::npos);
+  const CliRun tty = test::run_cli_on_terminal("check " + good_);
+  if (tty.code == test::kNoTerminal) GTEST_SKIP() << "no pseudo-terminals";
+  EXPECT_EQ(tty.code, 0);
+  EXPECT_NE(tty.out.find("check ["), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find("records/s  ETA"), std::string::npos);
+  EXPECT_NE(tty.out.find("\r\x1b[K"), std::string::npos);  // redrawn in place, erased at the end
+  EXPECT_NE(tty.out.find("every record decodes"), std::string::npos);
+  // Through a pipe: no bar (the other tests check that stderr stays empty).
+  const CliRun piped = run("check " + good_);
+  EXPECT_EQ(piped.err, "");
+  EXPECT_EQ(piped.out.find("check ["), std::string::npos);
 }
 
 TEST_F(CheckCli, HighresSuppliesRenderSurfaces) {
@@ -205,7 +184,7 @@ TEST_F(CheckCli, HighresSuppliesRenderSurfaces) {
                                {{0x06000010, encode_render_surface(test::test_render_surface(
                                                  0x06000010, PixelFormat::kR5G6B5, 2, 2, 8))}}));
   CliRun without = run("check " + portal + " --json");
-  EXPECT_EQ(without.exit_code, 0);  // a missing reference is not a failure
+  EXPECT_EQ(without.code, 0);  // a missing reference is not a failure
   json j = json::parse(without.out);
   ASSERT_EQ(j["missing"].size(), 1u);
   EXPECT_EQ(j["missing"][0]["id"], "0x08000010");
@@ -214,20 +193,20 @@ TEST_F(CheckCli, HighresSuppliesRenderSurfaces) {
   CliRun table = run("check " + portal);
   EXPECT_NE(table.out.find("--highres"), std::string::npos);  // the CLI says how to resolve it
   CliRun with = run("check " + portal + " --json --highres " + highres);
-  EXPECT_EQ(with.exit_code, 0);
+  EXPECT_EQ(with.code, 0);
   EXPECT_TRUE(json::parse(with.out)["missing"].empty());
-  EXPECT_EQ(run("check " + portal + " --highres " + dir_.file("absent.dat")).exit_code, 1);
+  EXPECT_EQ(run("check " + portal + " --highres " + dir_.file("absent.dat")).code, 1);
 }
 
 TEST_F(CheckCli, UsageErrorsExitTwo) {
-  EXPECT_EQ(run("check").exit_code, 2);
-  EXPECT_EQ(run("check " + good_ + " --type nonsense").exit_code, 2);
-  EXPECT_EQ(run("check " + good_ + " --jobs 0").exit_code, 2);
-  EXPECT_EQ(run("check " + good_ + " --jobs many").exit_code, 2);
-  EXPECT_EQ(run("check " + good_ + " --bogus").exit_code, 2);
+  EXPECT_EQ(run("check").code, 2);
+  EXPECT_EQ(run("check " + good_ + " --type nonsense").code, 2);
+  EXPECT_EQ(run("check " + good_ + " --jobs 0").code, 2);
+  EXPECT_EQ(run("check " + good_ + " --jobs many").code, 2);
+  EXPECT_EQ(run("check " + good_ + " --bogus").code, 2);
   // A file that is not there is not a usage error.
   CliRun missing = run("check " + dir_.file("absent.dat"));
-  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.err.find("absent.dat"), std::string::npos);
 }
 
