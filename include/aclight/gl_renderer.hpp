@@ -16,6 +16,7 @@
 #include "aclight/landblock.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/result.hpp"
+#include "aclight/scene_lod.hpp"
 #include "aclight/sky.hpp"
 #include "aclight/terrain.hpp"
 #include "aclight/ubo.hpp"
@@ -31,15 +32,31 @@ struct TerrainScene {
   // positions are uploaded relative to it (small numbers, exact in float).
   float origin_x = 0.0f, origin_y = 0.0f;
   Bounds3 bounds;  // scene-relative, over every vertex
+  LodMode lod = LodMode::kFull;
+  int viewer_block_x = -1, viewer_block_y = -1;  // kRetail: the block the rings centre on
 };
 // Full-resolution blocks (poly size 1) for each landblock, with `height_table`.
 ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
                                             std::span<const float, 256> height_table);
+// Each landblock generated as retail generates it for a viewer in block (vx, vy)
+// (lod_orient: the LOD rings with TransAdjust seams, each block lit from its own, coarse, normals),
+// or at full resolution under LodMode::kFull. Under kRetail, blocks outside the 11 × 11 window
+// are left out, as retail has them unloaded.
+ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
+                                            std::span<const float, 256> height_table, LodMode mode,
+                                            int viewer_block_x, int viewer_block_y);
 
 enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
 // A flat albedo per terrain type (bits 2–6 of the terrain word; docs/terrain.md): greens for
 // grass, browns for dirt, greys for rock, blues for water, white for snow. Not retail textures.
 ACLIGHT_API Color8 terrain_albedo(int terrain_type);
+
+// What is drawn behind the terrain (docs/gpu.md "Sky"). Retail clears the frame to black and
+// draws the sky objects of the day group over it (the sky pass, from portal assets).
+enum class SkyMode : std::uint8_t {
+  kNone,      // retail's clear colour, black, and no sky objects
+  kGradient,  // NON-RETAIL: a decorative gradient from the fog colour with a sun glow
+};
 
 struct TerrainRenderSettings {
   int width = 512;
@@ -48,8 +65,11 @@ struct TerrainRenderSettings {
   LightingModel model;
   AlbedoMode albedo = AlbedoMode::kPalette;
   UboLayout layout = UboLayout::kB;
-  bool sky = true;  // draw the sky background (else clear to the fog colour)
-  bool fog = true;  // apply the snapshot's world fog (perspective views)
+  SkyMode sky = SkyMode::kNone;
+  // The player's "Disable distance fog" option, inverted (LScape m_fFogEnabled). The device fogs
+  // when this is on, the snapshot's fog_on (FOGENABLE) is on and the camera is a perspective one
+  // (the orthographic top view is a map view, where SmartBox::DisableFogging turns fog off).
+  bool fog = true;
 };
 
 // Uploads a scene once and renders frames of it into an offscreen framebuffer.
