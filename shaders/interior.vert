@@ -9,6 +9,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_baked;  // the baked colour, RGBA8 normalised (cells)
+layout(location = 3) in vec2 a_uv;     // texture coordinates (textured draws)
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
@@ -22,6 +23,7 @@ uniform vec3 u_material_emissive;
 
 out vec3 v_d3d;    // the lit colour (what transform-feedback parity tests capture)
 out vec3 v_color;  // interpolated across the triangle (Gouraud, as D3D)
+out vec2 v_uv;
 
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
@@ -32,5 +34,6 @@ void main() {
   m.emissive = u_baked ? acl_baked_emissive(a_baked) : u_material_emissive;
   v_d3d = acl_d3d_lighting(m, world.xyz, n);
   v_color = v_d3d;
+  v_uv = a_uv;
   gl_Position = u_proj * (u_view * world);
 }

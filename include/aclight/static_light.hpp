@@ -8,16 +8,13 @@
 #include <cstdint>
 
 #include "aclight/export.hpp"
+#include "aclight/setup.hpp"
 #include "aclight/types.hpp"
 
 namespace aclight {
 
-// LIGHTINFO::type (the values the records store).
-enum class LightType : std::int32_t {
-  kPoint = 0,
-  kDirectional = 1,
-  kSpot = 2,  // ignored by the bake; a D3D spot light on objects
-};
+// LIGHTINFO::type is aclight::LightType of the Setup record (aclight/setup.hpp): kPoint 0,
+// kDirectional 1, kSpot 2 (ignored by the bake; a D3D spot light on objects).
 
 // A rigid frame: a rotation (unit quaternion w, x, y, z) followed by a translation, in AC axes
 // (x east, y north, z up). A point p in the frame is at R·p + origin in the parent.
@@ -42,16 +39,17 @@ struct LocalFrame {
   friend bool operator==(const LocalFrame&, const LocalFrame&) = default;
 };
 
-// A light in its owner's frame, as a Setup's LightInfo or a LIGHTINFO holds it: `offset.origin`
+// A light in its owner's frame, as a Setup's LightInfo or a LIGHTINFO holds it, with its colour
+// as floats and its frame as a LocalFrame (placed_light makes one from the record): `offset.origin`
 // is the position and the heading of `offset` (image of +Y) the direction.
-struct LightInfo {
+struct PlacedLight {
   LightType type = LightType::kPoint;
   LocalFrame offset;
   Vec3 color{1.0f, 1.0f, 1.0f};  // RGB floats 0..1 (light_color_from_argb for a record's colour)
   float intensity = 1.0f;
   float falloff = 1.0f;
   float cone_angle = 0.0f;
-  friend bool operator==(const LightInfo&, const LightInfo&) = default;
+  friend bool operator==(const PlacedLight&, const PlacedLight&) = default;
 };
 
 // A light in the frame of the mesh it lights: what the bake, the light lists and the hardware
@@ -72,12 +70,20 @@ struct StaticLight {
 // ignored (retail-exact, lossless for every byte).
 ACLIGHT_API Vec3 light_color_from_argb(std::uint32_t argb);
 
+// A record Frame as a LocalFrame, field for field (origin; w, x, y, z).
+ACLIGHT_API LocalFrame local_frame(const Frame& frame);
+
+// A Setup record's light (aclight/setup.hpp) as a PlacedLight: the type by `rule`, the offset
+// frame field for field, the colour through light_color_from_argb, the rest copied.
+ACLIGHT_API PlacedLight placed_light(const LightInfo& record,
+                                     LightKeyRule rule = LightKeyRule::kRetailType);
+
 // LIGHTINFO::convert_to_local: `light` sits in an owner placed at `owner` in the world (or cell)
 // frame; the result is expressed in the frame of a mesh placed at `mesh` in that same frame.
 // Position: mesh⁻¹(owner(offset.origin)); direction: mesh⁻¹·owner·heading(offset). Colour,
 // intensity, falloff and cone angle are copied. Pass an identity `mesh` to get world lights
 // (what the hardware-light path takes).
-ACLIGHT_API StaticLight convert_to_local(const LightInfo& light, const LocalFrame& owner,
+ACLIGHT_API StaticLight convert_to_local(const PlacedLight& light, const LocalFrame& owner,
                                          const LocalFrame& mesh);
 
 // The player's own light (SmartBox::set_viewer): a white point light of intensity 2.25

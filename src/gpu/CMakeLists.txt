@@ -4,7 +4,7 @@ if(ACLIGHT_BUILD_GL)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   add_library(aclight_gl
     context.cpp shaders.cpp matrix.cpp camera.cpp scene.cpp capture.cpp terrain_renderer.cpp
-    sheet.cpp interior_renderer.cpp interior_capture.cpp)
+    sheet.cpp interior_renderer.cpp interior_capture.cpp cell_renderer.cpp)
   add_library(aclight::aclight_gl ALIAS aclight_gl)
   target_include_directories(aclight_gl PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(aclight_gl PRIVATE ${ACLIGHT_WARNINGS})

@@ -23,8 +23,24 @@ struct VertexBuffers {
   VertexBuffers(const VertexBuffers&) = delete;
   VertexBuffers& operator=(const VertexBuffers&) = delete;
   ~VertexBuffers();
+  // uvs may be empty (then (0, 0) everywhere, location 3).
   void upload(std::span<const Vec3> positions, std::span<const Vec3> normals,
-              std::span<const Rgba8> baked, std::span<const std::uint32_t> indices);
+              std::span<const Rgba8> baked, std::span<const std::uint32_t> indices,
+              std::span<const Uv> uvs = {});
 };
+
+// A 2D texture of the image with linear filters and mips, WRAP or CLAMP, deleted with the object.
+struct Texture {
+  GLuint id = 0;
+  Texture() = default;
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+  ~Texture();
+  void upload(const RgbaImage& image, bool wrap);
+};
+
+// The texture, alpha test, blend and depth-write state of one draw (binds `texture` to unit 0
+// when not null).
+void set_surface_state(GLuint program, const InteriorDraw& draw, const Texture* texture);
 
 }  // namespace aclight::interior_gl

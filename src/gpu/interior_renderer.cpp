@@ -38,17 +38,20 @@ VertexBuffers::~VertexBuffers() {
 }
 
 void VertexBuffers::upload(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                           std::span<const Rgba8> baked, std::span<const std::uint32_t> indices) {
+                           std::span<const Rgba8> baked, std::span<const std::uint32_t> indices,
+                           std::span<const Uv> uvs) {
   struct Vertex {
     float position[3];
     float normal[3];
     std::uint8_t baked[4];
+    float uv[2];
   };
   std::vector<Vertex> v(positions.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vec3 p = positions[i], n = i < normals.size() ? normals[i] : Vec3{};
     const Rgba8 b = i < baked.size() ? baked[i] : Rgba8{0, 0, 0, 255};
-    v[i] = Vertex{{p.x, p.y, p.z}, {n.x, n.y, n.z}, {b.r, b.g, b.b, b.a}};
+    const Uv t = i < uvs.size() ? uvs[i] : Uv{};
+    v[i] = Vertex{{p.x, p.y, p.z}, {n.x, n.y, n.z}, {b.r, b.g, b.b, b.a}, {t.u, t.v}};
   }
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
@@ -65,6 +68,9 @@ void VertexBuffers::upload(std::span<const Vec3> positions, std::span<const Vec3
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
                         reinterpret_cast<void*>(offsetof(Vertex, baked)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<void*>(offsetof(Vertex, uv)));
   if (!indices.empty()) {
     glGenBuffers(1, &ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
@@ -72,6 +78,67 @@ void VertexBuffers::upload(std::span<const Vec3> positions, std::span<const Vec3
                  indices.data(), GL_STATIC_DRAW);
   }
   index_count = static_cast<GLsizei>(indices.size());
+}
+
+Texture::~Texture() {
+  if (id != 0) glDeleteTextures(1, &id);
+}
+
+void Texture::upload(const RgbaImage& image, bool wrap) {
+  glGenTextures(1, &id);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, id);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               image.rgba.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  const GLint address = wrap ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, address);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, address);
+}
+
+namespace {
+GLenum gl_blend(BlendFactor f) {
+  switch (f) {
+    case BlendFactor::kZero:
+      return GL_ZERO;
+    case BlendFactor::kOne:
+      return GL_ONE;
+    case BlendFactor::kSrcAlpha:
+      return GL_SRC_ALPHA;
+    case BlendFactor::kInvSrcAlpha:
+      return GL_ONE_MINUS_SRC_ALPHA;
+  }
+  return GL_ONE;
+}
+}  // namespace
+
+void set_surface_state(GLuint p, const InteriorDraw& d, const Texture* texture) {
+  glUniform1i(glGetUniformLocation(p, "u_textured"), texture != nullptr ? 1 : 0);
+  glUniform1i(glGetUniformLocation(p, "u_texture"), 0);
+  if (texture != nullptr) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, texture->id);
+  }
+  const SurfaceRenderState& s = d.surface;
+  glUniform1i(glGetUniformLocation(p, "u_alpha_test"), s.alpha_test ? 1 : 0);
+  glUniform1f(glGetUniformLocation(p, "u_alpha_ref"), static_cast<float>(s.alpha_ref) / 255.0f);
+  if (s.blend) {
+    glEnable(GL_BLEND);
+    glBlendFunc(gl_blend(s.src_blend), gl_blend(s.dst_blend));
+  } else {
+    glDisable(GL_BLEND);
+  }
+  glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+  if (d.cull_back_faces) {
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
 }
 
 }  // namespace interior_gl
@@ -84,7 +151,8 @@ Result<RgbaImage> render_interior(GlContext&, std::span<const InteriorDraw> draw
   }
   for (const InteriorDraw& d : draws) {
     if (d.normals.size() != d.positions.size() ||
-        (!d.baked.empty() && d.baked.size() != d.positions.size())) {
+        (!d.baked.empty() && d.baked.size() != d.positions.size()) ||
+        (d.texture != nullptr && d.uvs.size() != d.positions.size())) {
       return Error{ErrorCode::kBadValue, "an interior draw has mismatched vertex arrays"};
     }
     for (std::uint32_t i : d.indices) {
@@ -121,12 +189,18 @@ Result<RgbaImage> render_interior(GlContext&, std::span<const InteriorDraw> draw
   interior_gl::set_transforms(p, camera.view, camera.proj);
   for (const InteriorDraw& d : draws) {
     interior_gl::VertexBuffers vb;
-    vb.upload(d.positions, d.normals, d.baked, d.indices);
+    vb.upload(d.positions, d.normals, d.baked, d.indices, d.uvs);
+    interior_gl::Texture texture;
+    if (d.texture != nullptr) texture.upload(*d.texture, d.wrap);
     glBindBuffer(GL_UNIFORM_BUFFER, ubo);
     glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof d.lights, &d.lights);
     interior_gl::set_draw_uniforms(p, d.material, !d.baked.empty(), d.albedo);
+    interior_gl::set_surface_state(p, d, d.texture != nullptr ? &texture : nullptr);
     glDrawElements(GL_TRIANGLES, vb.index_count, GL_UNSIGNED_INT, nullptr);
   }
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_TRUE);
   glFinish();
   const GLenum err = glGetError();
   RgbaImage img = gl_detail::read_framebuffer(fb);

@@ -16,4 +16,5 @@ target_sources(aclight PRIVATE
   hardware_light.cpp
   materials.cpp
   hardware_lighting_ubo.cpp
-  d3d_vertex_lighting.cpp)
+  d3d_vertex_lighting.cpp
+  interior_cell.cpp)

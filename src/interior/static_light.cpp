@@ -13,7 +13,23 @@ Vec3 light_color_from_argb(std::uint32_t argb) {
   return Vec3{f(argb >> 16), f(argb >> 8), f(argb)};
 }
 
-StaticLight convert_to_local(const LightInfo& light, const LocalFrame& owner,
+LocalFrame local_frame(const Frame& frame) {
+  const Quaternion& q = frame.orientation;
+  return LocalFrame{frame.origin, q.w, q.x, q.y, q.z};
+}
+
+PlacedLight placed_light(const LightInfo& record, LightKeyRule rule) {
+  PlacedLight out;
+  out.type = light_type(record, rule);
+  out.offset = local_frame(record.offset);
+  out.color = light_color_from_argb(record.color);
+  out.intensity = record.intensity;
+  out.falloff = record.falloff;
+  out.cone_angle = record.cone_angle;
+  return out;
+}
+
+StaticLight convert_to_local(const PlacedLight& light, const LocalFrame& owner,
                              const LocalFrame& mesh) {
   StaticLight out;
   out.type = light.type;

@@ -1,9 +1,12 @@
 // The synthetic dungeon (aclight/synthetic_assets.hpp, docs/assets.md "Synthetic assets"): an
 // Environment with two cell structs — a 10 × 10 × 4 room with a doorway in its x = 10 wall, and
-// a 10 m corridor (y 3 … 7, 3.5 high) with doorways at both ends — and three EnvCells joined by
-// portals: room, corridor, room turned 180°. Doorways are 2 wide (y 4 … 6) and 3 high. Portal
-// polygons use the EnvCell's solid black surface, which retail does not draw in cells
-// (skipNoTexture, docs/assets.md "Polygons and triangles"). Each cell holds a torch.
+// a 10 m corridor (y 3 … 7, 3.5 high) with doorways at both ends, every surface a grid of 1 m
+// cells — and three EnvCells joined by portals: room, corridor, room turned 180°. Doorways are 2
+// wide (y 4 … 6) and 3 high. Portal polygons use the EnvCell's solid black surface, which retail
+// does not draw in cells (skipNoTexture, docs/assets.md "Polygons and triangles"). Each cell holds
+// a torch.
+#include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <utility>
 
@@ -24,25 +27,53 @@ using synthetic::v3;
 // EnvCell surface list slots (the same list for every cell).
 constexpr std::int16_t kStone = 0, kFloor = 1, kCeiling = 2, kPortal = 3;
 
-// Rectangles facing `inside`: wall_x in the plane x (y0 … y1, z0 … z1), wall_y in the plane y
-// (x0 … x1, z0 … z1), flat in the plane z (x0 … x1, y0 … y1). UVs in metres / 4, wrapped.
+// Rectangles facing `inside`, tessellated into a grid of cells of at most kGridStep metres with
+// shared vertices (a vertex-lit wall needs vertices near its lights, as retail's cell meshes
+// have): wall_x in the plane x (y0 … y1, z0 … z1), wall_y in the plane y (x0 … x1, z0 … z1), flat
+// in the plane z (x0 … x1, y0 … y1). UVs in metres / 4, continuous across the grid, wrapped.
+constexpr float kGridStep = 1.0f;
+
+// The grid from corner a along eu (length lu) and ev (length lv).
+void grid(MeshBuilder& m, Vec3 a, Vec3 eu, float lu, Vec3 ev, float lv, Vec3 normal,
+          std::int16_t surface, Vec3 inside, std::uint8_t stippling) {
+  const int nu = std::max(1, static_cast<int>(std::ceil(lu / kGridStep - 1e-4f)));
+  const int nv = std::max(1, static_cast<int>(std::ceil(lv / kGridStep - 1e-4f)));
+  std::vector<std::uint16_t> ids;
+  for (int j = 0; j <= nv; ++j) {
+    for (int i = 0; i <= nu; ++i) {
+      const float fu = static_cast<float>(i) / static_cast<float>(nu);
+      const float fv = static_cast<float>(j) / static_cast<float>(nv);
+      const Vec3 p =
+          v3(a.x + eu.x * fu + ev.x * fv, a.y + eu.y * fu + ev.y * fv, a.z + eu.z * fu + ev.z * fv);
+      ids.push_back(m.vertex(p, normal, Uv{fu * lu / 4, fv * lv / 4}));
+    }
+  }
+  const auto at = [&](int i, int j) { return ids[static_cast<std::size_t>(j * (nu + 1) + i)]; };
+  for (int j = 0; j < nv; ++j) {
+    for (int i = 0; i < nu; ++i) {
+      m.polygon({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}, surface, inside,
+                Facing::kToward, kSidesSingle, stippling);
+    }
+  }
+}
+
 void wall_x(MeshBuilder& m, float x, float y0, float y1, float z0, float z1, std::int16_t surface,
-            Vec3 inside, std::uint8_t stippling = kStipplingPositive) {
+            Vec3 inside) {
   const float sign = inside.x > x ? 1.0f : -1.0f;
-  m.quad(v3(x, y0, z1), v3(x, y1, z1), v3(x, y1, z0), v3(x, y0, z0), v3(sign, 0, 0), (y1 - y0) / 4,
-         (z1 - z0) / 4, surface, inside, Facing::kToward, kSidesSingle, stippling);
+  grid(m, v3(x, y0, z1), v3(0, y1 - y0, 0), y1 - y0, v3(0, 0, z0 - z1), z1 - z0, v3(sign, 0, 0),
+       surface, inside, kStipplingPositive);
 }
 void wall_y(MeshBuilder& m, float y, float x0, float x1, float z0, float z1, std::int16_t surface,
             Vec3 inside) {
   const float sign = inside.y > y ? 1.0f : -1.0f;
-  m.quad(v3(x0, y, z1), v3(x1, y, z1), v3(x1, y, z0), v3(x0, y, z0), v3(0, sign, 0), (x1 - x0) / 4,
-         (z1 - z0) / 4, surface, inside, Facing::kToward, kSidesSingle, kStipplingPositive);
+  grid(m, v3(x0, y, z1), v3(x1 - x0, 0, 0), x1 - x0, v3(0, 0, z0 - z1), z1 - z0, v3(0, sign, 0),
+       surface, inside, kStipplingPositive);
 }
 void flat(MeshBuilder& m, float z, float x0, float x1, float y0, float y1, std::int16_t surface,
           Vec3 inside) {
   const float sign = inside.z > z ? 1.0f : -1.0f;
-  m.quad(v3(x0, y0, z), v3(x1, y0, z), v3(x1, y1, z), v3(x0, y1, z), v3(0, 0, sign), (x1 - x0) / 4,
-         (y1 - y0) / 4, surface, inside, Facing::kToward, kSidesSingle, kStipplingPositive);
+  grid(m, v3(x0, y0, z), v3(x1 - x0, 0, 0), x1 - x0, v3(0, y1 - y0, 0), y1 - y0, v3(0, 0, sign),
+       surface, inside, kStipplingPositive);
 }
 
 // The wall x = x with a doorway at y 4 … 6, z 0 … 3, between y0 and y1, height h; returns the
@@ -51,7 +82,10 @@ std::uint16_t doorway_wall(MeshBuilder& m, float x, float y0, float y1, float h,
   wall_x(m, x, y0, 4.0f, 0.0f, h, kStone, inside);
   wall_x(m, x, 6.0f, y1, 0.0f, h, kStone, inside);
   wall_x(m, x, 4.0f, 6.0f, 3.0f, h, kStone, inside);
-  wall_x(m, x, 4.0f, 6.0f, 0.0f, 3.0f, kPortal, inside, kStipplingNoPosUvs);
+  // The portal: one quad, whose corners the neighbour's portal repeats.
+  const float sign = inside.x > x ? 1.0f : -1.0f;
+  m.quad(v3(x, 4.0f, 3.0f), v3(x, 6.0f, 3.0f), v3(x, 6.0f, 0.0f), v3(x, 4.0f, 0.0f), v3(sign, 0, 0),
+         0.5f, 0.75f, kPortal, inside, Facing::kToward, kSidesSingle, kStipplingNoPosUvs);
   return static_cast<std::uint16_t>(m.polygons.size() - 1);
 }
 

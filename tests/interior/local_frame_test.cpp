@@ -48,7 +48,7 @@ TEST(ConvertToLocal, OwnerThenMesh) {
   // A light 1 east, 2 north, 3 up of its owner, shining along the owner's +Y. The owner is at
   // (10, 0, 0) turned 180°: world position (−1, −2, 3) + (10, 0, 0) = (9, −2, 3), world
   // direction (0, −1, 0).
-  LightInfo info;
+  PlacedLight info;
   info.type = LightType::kDirectional;
   info.offset.origin = Vec3{1, 2, 3};
   info.color = Vec3{1.0f, 0.5f, 0.25f};

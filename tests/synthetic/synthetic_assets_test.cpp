@@ -424,7 +424,9 @@ TEST_F(SyntheticAssets, DungeonCellsAreJoinedByPortalsThatMeet) {
 TEST_F(SyntheticAssets, RoomWallsFaceInward) {
   auto env = decode_environment(read(*portal_, kSynthDungeonEnvironment));
   const CellStruct& room = env->cell_structs[0];
-  EXPECT_EQ(room.polygons.size(), 9u);  // floor, ceiling, 3 walls, 3 wall pieces + the portal
+  // 1 m grids: floor and ceiling 10 × 10 each, 3 walls 10 × 4, the doorway wall's pieces 4 × 4,
+  // 4 × 4 and the lintel 2 × 1, and the portal: 200 + 120 + 34 + 1.
+  EXPECT_EQ(room.polygons.size(), 355u);
   for (const Polygon& p : room.polygons) {
     const Plane pl = polygon_plane(room.vertices, p);
     EXPECT_GT(pl.n.x * 5 + pl.n.y * 5 + pl.n.z * 2 + pl.d, 0.0f) << "polygon " << p.id;

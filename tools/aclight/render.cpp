@@ -8,6 +8,7 @@
 #include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "moment.hpp"
+#include "render_cell.hpp"
 #include "render_common.hpp"
 
 namespace aclight::cli {
@@ -26,9 +27,15 @@ struct RenderArgs {
   std::string fog = "on";
   std::string sky = "none";
   std::string output;
+  CellRenderArgs cell;
 };
 
 int run(const RenderArgs& a) {
+  if (!a.cell.cell.empty()) return run_render_cell(a.cell, a.camera, a.size, a.output);
+  if (a.region.empty() || (a.moment.time.empty() && a.moment.t.empty())) {
+    (void)fail("render needs REGION and one of --time, --t (or --cell with --portal, --cell-dat)");
+    return 2;
+  }
   auto region = load_region(a.region);
   if (!region) return fail(region.error());
   auto moment = to_moment(a.moment);
@@ -111,11 +118,12 @@ CommandRegistrar reg{
     "render", "lit terrain to PNG; --compare puts two models side by side",
     [](CLI::App& app) -> Runner {
       auto a = std::make_shared<RenderArgs>();
-      app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
+      app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin");
       add_terrain_options(app, a->terrain);
       app.add_option("--view", a->view, "top or perspective")->capture_default_str();
       app.add_option("--size", a->size, "WxH (default 768x768 top, 1280x720 perspective)");
       add_moment_options(app, a->moment);
+      app.get_option_group("moment")->require_option(0, 1);  // none with --cell
       app.add_option("--model", a->model, "lighting model")->capture_default_str();
       app.add_option("--compare", a->compare, "a second model, rendered beside the first");
       app.add_option("--albedo", a->albedo, "palette or white")->capture_default_str();
@@ -127,6 +135,7 @@ CommandRegistrar reg{
                      "background), retail (the sky pass; not drawn yet)")
           ->capture_default_str();
       app.add_option("-o,--output", a->output, "output PNG")->required();
+      add_cell_render_options(app, a->cell);
       return [a] { return run(*a); };
     }};
 
