@@ -23,3 +23,11 @@ if(TARGET aclight_gl)
   gtest_discover_tests(test_interior_gl DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300 ENVIRONMENT "${ACLIGHT_INTERIOR_GL_ENV}")
 endif()
+
+# Cells from the dats and `aclight bake` (docs/interior.md "Cells from the dats").
+aclight_add_test(test_interior_cells interior_cell_test.cpp)
+target_link_libraries(test_interior_cells PRIVATE nlohmann_json::nlohmann_json)
+if(TARGET aclight_cli)
+  add_dependencies(test_interior_cells aclight_cli)
+  target_compile_definitions(test_interior_cells PRIVATE ACLIGHT_CLI="$<TARGET_FILE:aclight_cli>")
+endif()
