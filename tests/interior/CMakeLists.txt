@@ -10,11 +10,12 @@ aclight_add_test(test_interior
 if(TARGET aclight_gl)
   # The interior program on real OpenGL (llvmpipe through EGL); skips only without any EGL
   # device. Leak detection as for tests/gpu (docs/gpu.md "Sanitizer build and llvmpipe").
-  add_executable(test_interior_gl interior_gl_test.cpp)
+  add_executable(test_interior_gl interior_gl_test.cpp interior_cells_gl_test.cpp)
   target_link_libraries(test_interior_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
   aclight_sanitizer_build_at_O0(test_interior_gl)
   target_include_directories(test_interior_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(test_interior_gl PRIVATE ACLIGHT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+  target_compile_definitions(test_interior_gl PRIVATE ACLIGHT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
+                                                     ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(ACLIGHT_SANITIZE)
     set(ACLIGHT_INTERIOR_GL_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   else()
