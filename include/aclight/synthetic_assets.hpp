@@ -46,6 +46,7 @@ inline constexpr std::uint32_t kSynthHouseGfxObj = 0x0100A020u;
 inline constexpr std::uint32_t kSynthHouseSetup = 0x0200A020u;
 inline constexpr std::uint32_t kSynthTorchGfxObj = 0x0100A030u;
 inline constexpr std::uint32_t kSynthTorchSetup = 0x0200A030u;          // one point light
+inline constexpr std::uint32_t kSynthCrateGfxObj = 0x0100A040u;         // in the corridor
 inline constexpr std::uint32_t kSynthDungeonEnvironment = 0x0D00A000u;  // cell structs 0 and 1
 
 // The palette that the P8 and INDEX16 textures use (256 entries).
@@ -93,7 +94,7 @@ inline constexpr std::uint32_t kSynthDungeonBlock = 0x0101u;
 inline constexpr std::uint32_t kSynthDungeonLandblock = 0x0101FFFFu;
 inline constexpr std::uint32_t kSynthDungeonLandBlockInfo = 0x0101FFFEu;
 // Room (cell struct 0) → corridor (cell struct 1) → room (cell struct 0, turned 180°), in a row
-// along +x, joined by portals; each holds a torch.
+// along +x, joined by portals; each holds a torch, and the corridor a crate (a bare GfxObj).
 inline constexpr std::array<std::uint32_t, 3> kSynthDungeonCells = {0x01010100u, 0x01010101u,
                                                                     0x01010102u};
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <utility>
 
 #include "aclight/builtin_terrain.hpp"
@@ -153,8 +154,16 @@ StaticObject torch_at(float x, float y, float z) {
   return o;
 }
 
+StaticObject crate_at(float x, float y, float z) {
+  StaticObject o;
+  o.id = kSynthCrateGfxObj;
+  o.frame.origin = v3(x, y, z);
+  return o;
+}
+
 EnvCell env_cell(int index, std::uint16_t cell_struct_index, Frame position,
-                 std::vector<CellPortal> portals, StaticObject torch) {
+                 std::vector<CellPortal> portals, StaticObject torch,
+                 std::optional<StaticObject> extra = std::nullopt) {
   EnvCell c;
   c.id = kSynthDungeonCells[static_cast<std::size_t>(index)];
   c.cell_id = c.id;
@@ -170,6 +179,7 @@ EnvCell env_cell(int index, std::uint16_t cell_struct_index, Frame position,
     if (other != c.id) c.visible_cells.push_back(static_cast<std::uint16_t>(other & 0xFFFF));
   }
   c.static_objects = {torch};
+  if (extra) c.static_objects.push_back(*extra);
   return c;
 }
 
@@ -203,7 +213,7 @@ void add_synthetic_dungeon(DatWriter& portal, DatWriter& cell,
   const EnvCell cells[] = {
       env_cell(0, 0, a, {portal_to(room_portal, 1, 0)}, torch_at(kOx + 1, kOy + 5, kOz + 1.2f)),
       env_cell(1, 1, b, {portal_to(west, 0, 0), portal_to(east, 2, 0)},
-               torch_at(kOx + 15, kOy + 6.5f, kOz + 1.2f)),
+               torch_at(kOx + 15, kOy + 6.5f, kOz + 1.2f), crate_at(kOx + 13, kOy + 4.2f, kOz)),
       env_cell(2, 0, c, {portal_to(room_portal, 1, 1)}, torch_at(kOx + 29, kOy + 5, kOz + 1.2f)),
   };
   for (const EnvCell& e : cells) add_record(cell, e.id, encode_env_cell(e), options);

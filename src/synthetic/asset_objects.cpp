@@ -127,6 +127,16 @@ GfxObj torch() {
                      m);
 }
 
+// Crate: a 4-sided prism of radius 0.5 (a 0.71 m square turned 45°), 0.8 high, with a lid,
+// painted with the wall texture: an object inside the dungeon for the hardware lights.
+GfxObj crate() {
+  MeshBuilder m;
+  prism(m, 4, 0.5f, 0.0f, 0.8f, 1.0f, 0);
+  m.quad(v3(0.5f, 0, 0.8f), v3(0, 0.5f, 0.8f), v3(-0.5f, 0, 0.8f), v3(0, -0.5f, 0.8f), v3(0, 0, 1),
+         1, 1, 0, v3(0, 0, 2), Facing::kToward);
+  return make_gfxobj(kSynthCrateGfxObj, {synth_surface(kSynthTexWall)}, m);
+}
+
 }  // namespace
 
 void add_synthetic_objects(DatWriter& portal, const SyntheticAssetsOptions& options) {
@@ -173,6 +183,9 @@ void add_synthetic_objects(DatWriter& portal, const SyntheticAssetsOptions& opti
   light.cone_angle = 0.0f;
   ts.lights = {light};
   add_record(portal, ts.id, encode_setup(ts), options);
+
+  const GfxObj c = crate();
+  add_record(portal, c.id, encode_gfxobj(c), options);
 }
 
 }  // namespace aclight

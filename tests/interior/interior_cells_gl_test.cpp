@@ -142,7 +142,7 @@ TEST(SyntheticDungeonGl, CorridorThroughThePortals) {
   EXPECT_EQ(stats.cells, 3u);
   EXPECT_EQ(stats.cell_subsets, 9u);        // stone, floor, ceiling in each cell
   EXPECT_EQ(stats.skipped_untextured, 3u);  // the black portal polygons
-  EXPECT_EQ(stats.objects, 3u);             // a torch in each
+  EXPECT_EQ(stats.objects, 4u);             // a torch in each, the crate in the corridor
   EXPECT_EQ(stats.static_lights, 3u);
   // Something is lit: the picture is not the black clear colour.
   std::size_t lit = 0;

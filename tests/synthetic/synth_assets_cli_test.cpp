@@ -140,7 +140,7 @@ TEST_F(SynthAssetsCli, ShowPrintsEveryRecordWithTheContractKeys) {
           EXPECT_EQ(j["portals"], c.portals.size());
           EXPECT_EQ(j["surfaces"].size(), 4u);
           EXPECT_EQ(j["environment"], format_record_id(kSynthDungeonEnvironment));
-          EXPECT_EQ(j["objects"].size(), 1u);
+          EXPECT_EQ(j["objects"].size(), c.static_objects.size());  // 2 in the corridor
           EXPECT_EQ(j["visible_cells"].size(), 2u);
           break;
         }

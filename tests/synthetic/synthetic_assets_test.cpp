@@ -123,7 +123,7 @@ TEST_F(SyntheticAssets, EveryTypeIsPresentWithTheDocumentedCounts) {
   EXPECT_EQ(count[AssetType::kRenderSurface], 17);
   EXPECT_EQ(count[AssetType::kSurfaceTexture], 17);
   EXPECT_EQ(count[AssetType::kSurface], 19);
-  EXPECT_EQ(count[AssetType::kGfxObj], 12);
+  EXPECT_EQ(count[AssetType::kGfxObj], 13);
   EXPECT_EQ(count[AssetType::kGfxObjDegrade], 1);
   EXPECT_EQ(count[AssetType::kSetup], 4);
   EXPECT_EQ(count[AssetType::kEnvironment], 1);
@@ -366,8 +366,9 @@ TEST_F(SyntheticAssets, DungeonCellsAreJoinedByPortalsThatMeet) {
     EXPECT_EQ(c.environment_did(), kSynthDungeonEnvironment);
     EXPECT_EQ(c.landblock_mask(), 0x01010000u);
     EXPECT_FALSE(c.seen_outside());
-    ASSERT_EQ(c.static_objects.size(), 1u);
+    ASSERT_EQ(c.static_objects.size(), id == kSynthDungeonCells[1] ? 2u : 1u);
     EXPECT_EQ(c.static_objects[0].id, kSynthTorchSetup);
+    if (c.static_objects.size() == 2) EXPECT_EQ(c.static_objects[1].id, kSynthCrateGfxObj);
     EXPECT_EQ(c.visible_cells.size(), 2u);
     EXPECT_EQ(c.surface_did(3), kSynthSurfacePortal);
     cells[static_cast<std::uint16_t>(id & 0xFFFF)] = c;
