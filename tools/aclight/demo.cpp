@@ -2,7 +2,8 @@
 // day into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day,
 // a perspective view at noon, retail beside legacy at dusk, the retail scene from inside its LOD
 // window at dawn, noon and dusk, the LOD window from above beside full resolution, the `curves`
-// plot, and the synthetic assets of `synth assets` with a contact sheet of their textures) and
+// plot, the synthetic assets of `synth assets` with a contact sheet of their textures, and their
+// dungeon corridor lit by torches, demo_interior.cpp) and
 // prints what it wrote with a short table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
@@ -12,6 +13,7 @@
 
 #include "aclight/load_region.hpp"
 #include "command.hpp"
+#include "demo_interior.hpp"
 #include "render_common.hpp"
 
 namespace aclight::cli {
@@ -215,6 +217,10 @@ int run_demo(const std::string& out_dir) {
     wrote.push_back(assets_dir + "/client_portal.dat");
     wrote.push_back(assets_dir + "/client_cell_1.dat");
     wrote.push_back(textures_path);
+    if (Status st = demo_interior(assets_dir, out_dir, wrote); !st) {
+      std::fprintf(stderr, "aclight demo: the dungeon corridor failed: %s\n",
+                   st.error().message.c_str());
+    }
   } else {
     std::fprintf(stderr, "aclight demo: synth assets failed; skipped\n");
   }
