@@ -12,6 +12,7 @@
 #include <string>
 
 #include "aclight/asset_cache.hpp"
+#include "aclight/image.hpp"
 #include "aclight/load_region.hpp"
 #include "aclight/synthetic_assets.hpp"
 #include "interior/cell_fixture.hpp"
@@ -225,6 +226,71 @@ TEST_F(BakeCli, ErrorsExitOne) {
   EXPECT_EQ(r.exit_code, 1);
   r = run(dir_, "bake " + dir_.file("cell.dat") + " 0x12340100");  // no --portal
   EXPECT_EQ(r.exit_code, 2);
+}
+
+// `render --cell` and `bake --png` need the GL renderer and an EGL device; without them the CLI
+// exits 1 naming the cause, and these tests skip.
+bool no_gl(const CliRun& r) {
+  return r.exit_code == 1 && (r.err.find("EGL") != std::string::npos ||
+                              r.err.find("no GL renderer") != std::string::npos);
+}
+
+TEST_F(BakeCli, PngOfTheCell) {
+  const CliRun r = run(dir_, args("--png " + dir_.file("bake.png") + " --size 160x120"));
+  if (no_gl(r)) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto img = read_png_rgba(dir_.file("bake.png"));
+  ASSERT_TRUE(img.ok());
+  EXPECT_EQ(img->width, 160);
+  EXPECT_EQ(img->height, 120);
+}
+
+TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
+  if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+  test::TempDir dir;
+  ASSERT_EQ(run(dir, "synth assets -o " + dir.file("syn")).exit_code, 0);
+  const std::string dats = " --portal " + dir.file("syn/client_portal.dat") + " --cell-dat " +
+                           dir.file("syn/client_cell_1.dat");
+  CliRun r =
+      run(dir, "render --cell 0x01010100" + dats + " --size 320x200 -o " + dir.file("a.png"));
+  if (no_gl(r)) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("cells 0x01010100 0x01010101 0x01010102"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(3 untextured skipped), 4 objects, 3 static lights"), std::string::npos)
+      << r.out;
+  auto img = read_png_rgba(dir.file("a.png"));
+  ASSERT_TRUE(img.ok());
+  EXPECT_EQ(img->width, 320);
+  // The red-only default saturates green and blue before the texture (docs/interior.md
+  // "Ambient"): a cyan cast, where the all-channel reading leaves the warm torchlight on grey.
+  r = run(dir, "render --cell 0x01010100" + dats + " --ambient all --size 320x200 -o " +
+                   dir.file("a2.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto all = read_png_rgba(dir.file("a2.png"));
+  ASSERT_TRUE(all.ok());
+  const auto mean = [](const RgbaImage& m, int c) {
+    double sum = 0;
+    for (std::size_t i = 0; i < m.rgba.size(); i += 4) sum += m.rgba[i + c];
+    return sum / static_cast<double>(m.rgba.size() / 4);
+  };
+  EXPECT_GT(mean(*img, 1), mean(*img, 0) + 20);  // red-only: green well above red
+  EXPECT_GT(mean(*img, 2), mean(*img, 0) + 20);
+  EXPECT_GE(mean(*all, 0), mean(*all, 2));         // all channels: red at least blue (warm)
+  EXPECT_NEAR(mean(*img, 0), mean(*all, 0), 1.0);  // red is the same in both readings
+  // The walk can be limited, the camera placed, the ambient switched.
+  r = run(dir, "render --cell 0x01010101" + dats +
+                   " --walk none --ambient all --player-light off --eye 262,277,1.8 --target "
+                   "272,277,1.5 --size 160x100 -o " +
+                   dir.file("b.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("cells 0x01010101;"), std::string::npos) << r.out;
+  // Errors.
+  EXPECT_EQ(run(dir, "render --cell 0x01010100 -o " + dir.file("c.png")).exit_code, 1);
+  EXPECT_EQ(run(dir, "render --cell 0x01010109" + dats + " -o " + dir.file("c.png")).exit_code, 1);
+  EXPECT_EQ(run(dir, "render --cell 0x01010100" + dats + " --ambient cyan -o " + dir.file("c.png"))
+                .exit_code,
+            1);
+  EXPECT_EQ(run(dir, "render -o " + dir.file("c.png")).exit_code, 2);  // neither REGION nor --cell
 }
 
 }  // namespace
