@@ -23,8 +23,9 @@ void add_terrain_options(CLI::App& app, TerrainArgs& args) {
   app.add_option("--blocks", args.blocks,
                  "landblocks per side (default 4 for builtin, 2 for a dat)");
   app.add_option("--lod", args.lod,
-                 "retail (LOD rings around the viewer's block: the --eye block, else the "
-                 "area's centre) or full (every block at full resolution)")
+                 "retail (LOD rings around the viewer's block: the --eye block, the "
+                 "perspective view's eye block, or the area's centre for the top view) or full "
+                 "(every block at full resolution)")
       ->capture_default_str();
 }
 
@@ -112,7 +113,10 @@ Result<TerrainScene> load_terrain_scene(const Region& region, const TerrainArgs&
   if (args.terrain == "builtin" || args.terrain == "flat") {
     auto area = area_from(args, args.terrain == "flat" ? 2 : builtin_terrain_area().blocks);
     if (!area) return area.error();
-    const auto table = terrain_height_table(region);
+    // flat is level ground at z = 0 (DESIGN.md "Camera and drawing flags"): every height index
+    // is 0 and reads a table whose entries are all 0, whatever the region's table[0] is.
+    const auto table =
+        args.terrain == "flat" ? std::array<float, 256>{} : terrain_height_table(region);
     auto blocks = args.terrain == "flat" ? flat_terrain(*area) : builtin_terrain(*area, table);
     if (!blocks) return blocks.error();
     return scene_of(*blocks, table, args, *area, viewer);
