@@ -4,9 +4,7 @@
 #include "aclight/interior_cell.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,16 +14,11 @@
 #include "aclight/load_region.hpp"
 #include "aclight/synthetic_assets.hpp"
 #include "interior/cell_fixture.hpp"
+#include "support/cli_runner.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace {
-
-#ifdef ACLIGHT_CLI
-const std::string kCli = ACLIGHT_CLI;
-#else
-const std::string kCli;
-#endif
 
 // The worked example of docs/interior.md "The static-light bake": a vertex facing a point light
 // 2 away, falloff 5, intensity 1: dist² = 4, dist = 2 < range 6.5; s = (2 + 0.5·2)/1.5 = 2;
@@ -158,26 +151,16 @@ TEST(SyntheticDungeon, PortalWalkReachesTheThreeCells) {
 
 // ---- the CLI ----
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using test::CliRun;
 
-CliRun run(const test::TempDir& dir, const std::string& args) {
-  const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  const int st = std::system((kCli + " " + args + " >" + out + " 2>" + err).c_str());
-  CliRun r;
-  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-  auto o = test::read_bytes(out), e = test::read_bytes(err);
-  r.out.assign(o.begin(), o.end());
-  r.err.assign(e.begin(), e.end());
-  return r;
+CliRun run(const test::TempDir&, const std::string& args) {
+  return test::run_cli(args);
 }
 
 class BakeCli : public HandCells {
  protected:
   void SetUp() override {
-    if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+    if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
     HandCells::SetUp();
   }
   std::string args(const std::string& more) const {
@@ -188,7 +171,7 @@ class BakeCli : public HandCells {
 
 TEST_F(BakeCli, JsonHoldsTheHandWorkedBytes) {
   const CliRun r = run(dir_, args("--json"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["cell"], "0x12340100");
   EXPECT_EQ(j["vertex_count"], 8);
@@ -207,12 +190,12 @@ TEST_F(BakeCli, JsonHoldsTheHandWorkedBytes) {
 
 TEST_F(BakeCli, OwnLightsAndText) {
   CliRun r = run(dir_, args("--json --own-lights"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["lights"].size(), 1u);
   EXPECT_EQ(j["vertices"][1]["rgba"], nlohmann::json::parse("[0, 0, 0, 255]"));
   r = run(dir_, args(""));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("rgba 44 26 13 255"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("2 static lights"), std::string::npos) << r.out;
 }
@@ -220,25 +203,25 @@ TEST_F(BakeCli, OwnLightsAndText) {
 TEST_F(BakeCli, ErrorsExitOne) {
   CliRun r = run(
       dir_, "bake " + dir_.file("cell.dat") + " 0x12340109 --portal " + dir_.file("portal.dat"));
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("0x12340109"), std::string::npos) << r.err;
   r = run(dir_, "bake " + dir_.file("cell.dat") + " cell --portal " + dir_.file("portal.dat"));
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.code, 1);
   r = run(dir_, "bake " + dir_.file("cell.dat") + " 0x12340100");  // no --portal
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.code, 2);
 }
 
 // `render --cell` and `bake --png` need the GL renderer and an EGL device; without them the CLI
 // exits 1 naming the cause, and these tests skip.
 bool no_gl(const CliRun& r) {
-  return r.exit_code == 1 && (r.err.find("EGL") != std::string::npos ||
-                              r.err.find("no GL renderer") != std::string::npos);
+  return r.code == 1 && (r.err.find("EGL") != std::string::npos ||
+                         r.err.find("no GL renderer") != std::string::npos);
 }
 
 TEST_F(BakeCli, PngOfTheCell) {
   const CliRun r = run(dir_, args("--png " + dir_.file("bake.png") + " --size 160x120"));
   if (no_gl(r)) GTEST_SKIP() << r.err;
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   auto img = read_png_rgba(dir_.file("bake.png"));
   ASSERT_TRUE(img.ok());
   EXPECT_EQ(img->width, 160);
@@ -246,15 +229,15 @@ TEST_F(BakeCli, PngOfTheCell) {
 }
 
 TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
-  if (kCli.empty() || !std::filesystem::exists(kCli)) GTEST_SKIP() << "aclight CLI not built";
+  if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
   test::TempDir dir;
-  ASSERT_EQ(run(dir, "synth assets -o " + dir.file("syn")).exit_code, 0);
+  ASSERT_EQ(run(dir, "synth assets -o " + dir.file("syn")).code, 0);
   const std::string dats = " --portal " + dir.file("syn/client_portal.dat") + " --cell-dat " +
                            dir.file("syn/client_cell_1.dat");
   CliRun r =
       run(dir, "render --cell 0x01010100" + dats + " --size 320x200 -o " + dir.file("a.png"));
   if (no_gl(r)) GTEST_SKIP() << r.err;
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("cells 0x01010100 0x01010101 0x01010102"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(3 untextured skipped), 4 objects, 3 static lights"), std::string::npos)
       << r.out;
@@ -265,7 +248,7 @@ TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
   // "Ambient"): a cyan cast, where the all-channel reading leaves the warm torchlight on grey.
   r = run(dir, "render --cell 0x01010100" + dats + " --ambient all --size 320x200 -o " +
                    dir.file("a2.png"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   auto all = read_png_rgba(dir.file("a2.png"));
   ASSERT_TRUE(all.ok());
   const auto mean = [](const RgbaImage& m, int c) {
@@ -282,15 +265,15 @@ TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
                    " --walk none --ambient all --player-light off --eye 262,277,1.8 --target "
                    "272,277,1.5 --size 160x100 -o " +
                    dir.file("b.png"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("cells 0x01010101;"), std::string::npos) << r.out;
   // Errors.
-  EXPECT_EQ(run(dir, "render --cell 0x01010100 -o " + dir.file("c.png")).exit_code, 1);
-  EXPECT_EQ(run(dir, "render --cell 0x01010109" + dats + " -o " + dir.file("c.png")).exit_code, 1);
-  EXPECT_EQ(run(dir, "render --cell 0x01010100" + dats + " --ambient cyan -o " + dir.file("c.png"))
-                .exit_code,
-            1);
-  EXPECT_EQ(run(dir, "render -o " + dir.file("c.png")).exit_code, 2);  // neither REGION nor --cell
+  EXPECT_EQ(run(dir, "render --cell 0x01010100 -o " + dir.file("c.png")).code, 1);
+  EXPECT_EQ(run(dir, "render --cell 0x01010109" + dats + " -o " + dir.file("c.png")).code, 1);
+  EXPECT_EQ(
+      run(dir, "render --cell 0x01010100" + dats + " --ambient cyan -o " + dir.file("c.png")).code,
+      1);
+  EXPECT_EQ(run(dir, "render -o " + dir.file("c.png")).code, 2);  // neither REGION nor --cell
 }
 
 }  // namespace
