@@ -3,8 +3,8 @@
 // a perspective view at noon, retail beside legacy at dusk, the retail scene from inside its LOD
 // window at dawn, noon and dusk, the LOD window from above beside full resolution, the `curves`
 // plot, the synthetic assets of `synth assets` with a contact sheet of their textures, and their
-// dungeon corridor lit by torches, demo_interior.cpp) and
-// prints what it wrote with a short table of the atmosphere at those times.
+// dungeon corridor lit by torches, demo_interior.cpp) and prints what it wrote with a short
+// table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
 #include <cstdio>
