@@ -10,8 +10,8 @@ if(ACLIGHT_BUILD_GL)
   target_compile_options(aclight_gl PRIVATE ${ACLIGHT_WARNINGS})
   target_link_libraries(aclight_gl PUBLIC aclight PRIVATE OpenGL::EGL OpenGL::OpenGL PkgConfig::CAIRO)
   # Every shader file, embedded at build time (cmake/Embed.cmake); names in shaders.cpp.
-  set(ACLIGHT_SHADERS lighting.glsl vertex_common.glsl surface.glsl terrain.vert terrain.frag
-      mesh.vert mesh.frag mesh_instanced.vert mesh_instanced.frag sky.vert sky.frag
+  set(ACLIGHT_SHADERS lighting.glsl vertex_common.glsl surface.glsl vertex_color.frag terrain.vert
+      mesh.vert mesh_instanced.vert sky.vert sky.frag
       d3d_lighting.glsl interior.vert interior.frag)
   set(ACLIGHT_SHADERS ${ACLIGHT_SHADERS} PARENT_SCOPE)
   foreach(file IN LISTS ACLIGHT_SHADERS)

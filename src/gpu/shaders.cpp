@@ -13,12 +13,10 @@ namespace aclight::embedded {
 ACLIGHT_SHADER(shader_lighting_glsl)
 ACLIGHT_SHADER(shader_vertex_common_glsl)
 ACLIGHT_SHADER(shader_surface_glsl)
+ACLIGHT_SHADER(shader_vertex_color_frag)
 ACLIGHT_SHADER(shader_terrain_vert)
-ACLIGHT_SHADER(shader_terrain_frag)
 ACLIGHT_SHADER(shader_mesh_vert)
-ACLIGHT_SHADER(shader_mesh_frag)
 ACLIGHT_SHADER(shader_mesh_instanced_vert)
-ACLIGHT_SHADER(shader_mesh_instanced_frag)
 ACLIGHT_SHADER(shader_sky_vert)
 ACLIGHT_SHADER(shader_sky_frag)
 ACLIGHT_SHADER(shader_d3d_lighting_glsl)
@@ -45,12 +43,10 @@ const EmbeddedFile kFiles[] = {
     ACLIGHT_FILE("lighting.glsl", shader_lighting_glsl),
     ACLIGHT_FILE("vertex_common.glsl", shader_vertex_common_glsl),
     ACLIGHT_FILE("surface.glsl", shader_surface_glsl),
+    ACLIGHT_FILE("vertex_color.frag", shader_vertex_color_frag),
     ACLIGHT_FILE("terrain.vert", shader_terrain_vert),
-    ACLIGHT_FILE("terrain.frag", shader_terrain_frag),
     ACLIGHT_FILE("mesh.vert", shader_mesh_vert),
-    ACLIGHT_FILE("mesh.frag", shader_mesh_frag),
     ACLIGHT_FILE("mesh_instanced.vert", shader_mesh_instanced_vert),
-    ACLIGHT_FILE("mesh_instanced.frag", shader_mesh_instanced_frag),
     ACLIGHT_FILE("sky.vert", shader_sky_vert),
     ACLIGHT_FILE("sky.frag", shader_sky_frag),
     ACLIGHT_FILE("d3d_lighting.glsl", shader_d3d_lighting_glsl),
@@ -121,6 +117,26 @@ std::string_view program_name(ProgramKind kind) {
   return "terrain";
 }
 
+namespace {
+
+// The file a stage of `kind` is built from: terrain, mesh and mesh_instanced share one fragment
+// shader (the interpolated vertex colour, surface.glsl); the others have their own.
+std::string stage_file(ProgramKind kind, bool fragment) {
+  if (!fragment) return std::string(program_name(kind)) + ".vert";
+  switch (kind) {
+    case ProgramKind::kTerrain:
+    case ProgramKind::kMesh:
+    case ProgramKind::kMeshInstanced:
+      return "vertex_color.frag";
+    case ProgramKind::kSky:
+    case ProgramKind::kInterior:
+      break;
+  }
+  return std::string(program_name(kind)) + ".frag";
+}
+
+}  // namespace
+
 std::vector<std::string> embedded_shader_names() {
   std::vector<std::string> names;
   for (const auto& f : kFiles) names.emplace_back(f.name);
@@ -136,7 +152,7 @@ ShaderVariant shader_variant_for(const LightingModel& model, UboLayout layout) {
 }
 
 Result<std::string> shader_source(ProgramKind kind, bool fragment, const ShaderVariant& variant) {
-  const std::string name = std::string(program_name(kind)) + (fragment ? ".frag" : ".vert");
+  const std::string name = stage_file(kind, fragment);
   std::set<std::string> seen;
   std::string body;
   ACLIGHT_TRY(splice(name, seen, body));
@@ -189,8 +205,8 @@ Result<GLuint> build_program(ProgramKind kind, const ShaderVariant& variant,
   const std::string base(program_name(kind));
   ACLIGHT_TRY_ASSIGN(const std::string vs_src, shader_source(kind, false, variant));
   ACLIGHT_TRY_ASSIGN(const std::string fs_src, shader_source(kind, true, variant));
-  ACLIGHT_TRY_ASSIGN(const GLuint vs, compile(GL_VERTEX_SHADER, vs_src, base + ".vert"));
-  auto fs = compile(GL_FRAGMENT_SHADER, fs_src, base + ".frag");
+  ACLIGHT_TRY_ASSIGN(const GLuint vs, compile(GL_VERTEX_SHADER, vs_src, stage_file(kind, false)));
+  auto fs = compile(GL_FRAGMENT_SHADER, fs_src, stage_file(kind, true));
   if (!fs) {
     glDeleteShader(vs);
     return fs.error();

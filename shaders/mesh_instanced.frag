@@ -1,5 +1,0 @@
-#version 330 core
-#include "lighting.glsl"
-#include "surface.glsl"
-
-void main() { acl_surface(); }
