@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(aclight VERSION 0.1.0 LANGUAGES C CXX)
 
 # aclight: the retail Asheron's Call sky, time of day, fog and Lambert lighting, exactly.
-# Layout and contracts: ../shared/DESIGN.md and docs/.
+# Layout and contracts: docs/architecture.md and docs/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

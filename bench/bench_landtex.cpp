@@ -1,13 +1,14 @@
 // One full-detail cell texture merge against the cost of just writing its bytes
-// (docs/terrain-texture.md "Performance"): Dereth's shape (base_tex_size 1024, 512 x 512
-// A8R8G8B8 terrain textures tiled 2 x 2, 512 x 512 alpha maps, replicate walk) for four cells:
-// one type (the base copy only), §6.1's north side overlay, §6.3's side overlay plus a road, and
-// four types (three corner overlays). Each iteration times a memset and a memcpy of the 4 MiB
-// composite, then TexMerger::build_into (tile, merge walks, the X8R8G8B8 copy and the RGBA image)
-// and mip_levels_into (levels 1-3), both into buffers allocated before the loop (a fresh 4 MiB
-// buffer costs more in page faults than the merge itself on the machines measured), all on the
-// thread's CPU clock as bench_textures does. `ratio_memset` and `ratio_memcpy` are merge time /
-// baseline time. Run: build/release/bench/bench_landtex
+// (docs/terrain-texture.md "Performance"): Dereth's shape (base_tex_size 1024, 512 x 512 A8R8G8B8
+// terrain textures tiled 2 x 2, 512 x 512 alpha maps, replicate walk) for four cells: one type (the
+// base copy only), the north side overlay of the grass, grass, dirt, dirt example
+// (docs/terrain-texture.md "Worked examples"), the side overlay plus a road of the west-road
+// example, and four types (three corner overlays). Each iteration times a memset and a memcpy of
+// the 4 MiB composite, then TexMerger::build_into (tile, merge walks, the X8R8G8B8 copy and the
+// RGBA image) and mip_levels_into (levels 1-3), both into buffers allocated before the loop (a
+// fresh 4 MiB buffer costs more in page faults than the merge itself on the machines measured), all
+// on the thread's CPU clock as bench_textures does. `ratio_memset` and `ratio_memcpy` are merge
+// time / baseline time. Run: build/release/bench/bench_landtex
 #include <benchmark/benchmark.h>
 #include <time.h>
 

@@ -7,7 +7,8 @@
 // llvmpipe neither fuses multiply-add nor reassociates, so the result is bit-identical to the
 // CPU reference (tests/gpu/gl_parity_test.cpp). Every LightingModel preset reduces to these
 // constants (make_frame_lighting); the per-model differences are the stage defines:
-//   ACLIGHT_TRUNCATE_BYTES  retail terrain: truncate to bytes before interpolation (spec §4.10)
+//   ACLIGHT_TRUNCATE_BYTES  retail terrain: truncate to bytes before interpolation
+//                           (ACRender::landPolyDraw, docs/lighting.md "retail-terrain")
 //   ACLIGHT_PER_PIXEL       legacy-mesh: the formula runs in the fragment shader
 //   ACLIGHT_UBO_LAYOUT_A    the block is Layout A (ambient × cell_ambient.w in the shader)
 // lights[0] is the sun; lights[1..7] are reserved and not read. Indoors retail lights objects

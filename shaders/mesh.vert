@@ -1,7 +1,8 @@
 #version 330 core
-// Objects: D3D fixed-function lighting per vertex (spec §5.7 item 9) with the retail-object
-// constants, or the legacy formulas. The normal is used as given when u_transform_normals is
-// false (the parity tests); otherwise it is transformed and renormalised (NORMALIZENORMALS = 1).
+// Objects: D3D fixed-function lighting per vertex (RenderDeviceD3D::SetCurrentMaterial,
+// docs/interior.md "Hardware lights and materials") with the retail-object constants, or the legacy
+// formulas. The normal is used as given when u_transform_normals is false (the parity tests);
+// otherwise it is transformed and renormalised (NORMALIZENORMALS = 1).
 #include "lighting.glsl"
 #include "vertex_common.glsl"
 

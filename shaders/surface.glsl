@@ -1,6 +1,7 @@
-// The fragment part every lit surface shares: the interpolated colour (or the per-pixel
-// formula), times the albedo (texture stage MODULATE, spec §4.10 item 4), then the fog blend with
-// the interpolated vertex fog factor (1 where fog is off: the blend then returns c exactly).
+// The fragment part every lit surface shares: the interpolated colour (or the per-pixel formula),
+// times the albedo (texture stage MODULATE, ACRender::landPolyDraw (docs/lighting.md
+// "retail-terrain")), then the fog blend with the interpolated vertex fog factor (1 where fog is
+// off: the blend then returns c exactly).
 in vec3 v_color;
 in vec3 v_normal;
 in vec3 v_world;

@@ -1,6 +1,7 @@
 #version 330 core
 // Terrain: one vertex per landblock vertex, the block's own vertex normal (block edges see only
-// their own side, spec §4.9), drawn 0.01 below its geometry (zFightTerrainAdjust, spec §4.10).
+// their own side, CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain")), drawn 0.01
+// below its geometry (zFightTerrainAdjust, ACRender::landPolyDraw).
 #include "lighting.glsl"
 #include "vertex_common.glsl"
 

@@ -17,7 +17,8 @@ void acl_vertex(vec3 world, vec3 n, vec3 albedo) {
   v_lit = acl_light(n, world);
   v_bytes = acl_to_bytes(v_lit);
 #ifdef ACLIGHT_TRUNCATE_BYTES
-  // Retail's vertex diffuse is trunc(c·255) bytes, interpolated by the rasteriser (spec §4.10).
+  // Retail's vertex diffuse is trunc(c·255) bytes, interpolated by the rasteriser
+  // (ACRender::landPolyDraw, docs/lighting.md "retail-terrain").
   v_color = v_bytes / 255.0;
 #else
   v_color = v_lit;

@@ -57,7 +57,7 @@ typedef enum {
 typedef struct aclight_region aclight_region;
 typedef struct aclight_clock aclight_clock;
 
-/* The lighting of one moment: what a relight uses (AtmosphereSnapshot, DESIGN.md).
+/* The lighting of one moment: what a relight uses (AtmosphereSnapshot, docs/sky.md, docs/c-api.md).
  * ambient_level: the ambient brightness L (minimum 0.2 applied); ambient_color: its colour bytes,
  * not pre-multiplied; sun: toward the light, |sun| = dir_bright, AC world axes (x east, y north,
  * z up); sun_color: bytes, not pre-multiplied; fog_*: world fog (fog_enabled 0 or 1, distances in

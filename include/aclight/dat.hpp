@@ -1,10 +1,11 @@
-// The DAT container (spec ac-formats §1): client_portal.dat, client_cell_1.dat, ...
+// The DAT container (docs/dat.md "Reading a dat: `DatFile`"): client_portal.dat, client_cell_1.dat,
+// ...
 //
 // DatFile maps a dat read-only and reads records through its B-tree. Every method is const and
 // touches only the immutable mapping, so one DatFile (or copies of it, which share the mapping)
 // may be used from many threads at once. Every problem is a returned Error whose message names
 // the file, the record id and the byte offset. See docs/dat.md for the choices made where the
-// spec leaves room.
+// format leaves room.
 //
 // DatWriter builds a fresh dat from (id, bytes, compress?) records with a balanced multi-level
 // B-tree and writes it with write_file_atomic (aclight/file_io.hpp).
@@ -23,13 +24,15 @@ namespace aclight {
 
 inline constexpr std::uint32_t kDatMagic = 0x5442u;              // "BT"
 inline constexpr std::uint32_t kDatHeaderOffset = 0x140u;        // end-of-retail ("ToD") layout
-inline constexpr std::uint32_t kDatHeaderOffsetPreTod = 0x12Cu;  // Dark Majesty layout (§1.5)
+// Dark Majesty layout (docs/dat.md "Header checks")
+inline constexpr std::uint32_t kDatHeaderOffsetPreTod = 0x12Cu;
 inline constexpr int kDatMinBlockSize = 16;
 inline constexpr int kDatMaxBlockSize = 1 << 16;
 inline constexpr int kDatMaxTreeDepth = 32;  // EoR trees are 3-4 deep; see docs/dat.md
-inline constexpr std::uint32_t kDatNoChild = 0xCDCDCDCDu;  // DRW's unused-branch filler (§1.3)
+// DRW's unused-branch filler (BTree::Search, docs/dat.md "B-tree")
+inline constexpr std::uint32_t kDatNoChild = 0xCDCDCDCDu;
 
-// The header fields of ac-formats §1.1 (or the pre-ToD subset of §1.5).
+// The header fields of docs/dat.md "Header checks" (or their pre-ToD subset).
 struct DatHeader {
   bool pre_tod = false;  // header at 0x12C, 12-byte directory entries
   std::uint32_t magic = 0;
@@ -51,7 +54,7 @@ struct DatHeader {
   std::uint32_t minor_version = 0;
 };
 
-// One directory entry (ac-formats §1.3).
+// One directory entry (BTree::Search, docs/dat.md "B-tree").
 struct DatEntry {
   std::uint32_t id = 0;
   std::uint32_t flags = 0;   // raw bitfield: bit 0 compressed, bits 16-31 version
@@ -114,13 +117,13 @@ struct DatWriteRecord {
 };
 
 struct DatWriterOptions {
-  int block_size = 1024;       // 1024 portal/local/highres, 256 cell (§1.1)
+  int block_size = 1024;       // 1024 portal/local/highres, 256 cell (docs/dat.md "Header checks")
   std::uint32_t data_set = 1;  // 1 portal, 2 cell, 3 local
   std::uint32_t data_subset = 0;
   std::uint32_t engine_version = 0;
   std::uint32_t game_version = 0;
   std::uint32_t minor_version = 0;
-  bool pre_tod = false;  // write the §1.5 layout (no compression possible there)
+  bool pre_tod = false;  // write the pre-ToD layout (docs/dat.md "Header checks"; no compression)
 };
 
 class ACLIGHT_API DatWriter {

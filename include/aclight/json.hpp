@@ -1,4 +1,4 @@
-// Region <-> JSON, exactly the schema of DESIGN.md "Region JSON" (docs/dat.md has the details).
+// Region <-> JSON, exactly the schema of docs/dat.md "Region JSON" (docs/dat.md has the details).
 //
 // - Floats are written in shortest round-trip form (std::to_chars of the float itself), so
 //   reading the number back as a double and rounding it to float gives the same float bits.

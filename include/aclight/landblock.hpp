@@ -1,4 +1,4 @@
-// A landblock record of client_cell_1.dat (ac-formats §4.2, retail-behaviour §4.2):
+// A landblock record of client_cell_1.dat (CLandBlockStruct::UnPack, docs/dat.md "Records"):
 // id, has_objects, 81 terrain words and 81 height indices, indexed i = 9·x + y (x east, y north).
 #pragma once
 
@@ -26,7 +26,7 @@ struct Landblock {
   int block_x() const { return static_cast<int>((id >> 24) & 0xFF); }
   int block_y() const { return static_cast<int>((id >> 16) & 0xFF); }
 
-  // Terrain word fields (ac-formats §4.3).
+  // Terrain word fields (docs/terrain.md).
   static constexpr int road(std::uint16_t w) { return w & 0x3; }
   static constexpr int type(std::uint16_t w) { return (w >> 2) & 0x1F; }
   static constexpr int scenery(std::uint16_t w) { return (w >> 11) & 0x1F; }

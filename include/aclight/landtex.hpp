@@ -105,8 +105,9 @@ ACLIGHT_API Result<AlphaChoice> find_terrain_alpha(const TexMerge& merge, std::u
 ACLIGHT_API std::optional<AlphaChoice> find_road_alpha(const TexMerge& merge, std::uint32_t pcode,
                                                        std::uint32_t code);
 
-// Everything §2.5-§2.7 choose for one pcode (the CLI's --json and the merge's plan). A terrain
-// overlay whose alpha map cannot be chosen makes `error` hold why (the build then fails).
+// Everything TexMerge::GetTerrain, TexMerge::GetRoadCode (docs/terrain-texture.md "Layers, roads
+// and alpha maps") choose for one pcode (the CLI's --json and the merge's plan). A terrain overlay
+// whose alpha map cannot be chosen makes `error` hold why (the build then fails).
 struct CellTextureChoice {
   std::uint32_t pcode = 0;
   std::uint32_t base = 0;  // terrain type of the base layer (32 = road when full_road)

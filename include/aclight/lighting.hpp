@@ -1,8 +1,11 @@
-// Per-vertex Lambert lighting: the retail terrain and object formulas (spec retail-behaviour
-// §4.9, §5.3, §5.4), the formulas other clients ship (for side-by-side comparison), and batch
-// kernels. Flow (DESIGN.md): LightingState + LightingModel → make_frame_lighting (once per relight)
-// → light_vertex / light_vertices (per vertex). Formulas, operation order, the packed-normal
-// encoding and the measured float-vs-double difference: docs/lighting.md.
+// Per-vertex Lambert lighting: the retail terrain and object formulas
+// (CLandBlockStruct::calc_lighting, PrimD3DRender::UpdateLightsInternal,
+// SmartBox::SetWorldAmbientLight; docs/lighting.md "retail-terrain", "retail-object";
+// docs/interior.md "Ambient: SetWorldAmbientLight and the red-only switch"), the formulas other
+// clients ship (for side-by-side comparison), and batch kernels. Flow (docs/architecture.md "The
+// data flow"): LightingState + LightingModel → make_frame_lighting (once per relight) →
+// light_vertex / light_vertices (per vertex). Formulas, operation order, the packed-normal encoding
+// and the measured float-vs-double difference: docs/lighting.md.
 #pragma once
 
 #include <cstddef>
@@ -17,7 +20,8 @@
 
 namespace aclight {
 
-// What a relight takes as input: the retail LScape globals after a light tick (spec §3.4).
+// What a relight takes as input: the retail LScape globals after a light tick
+// (LScape::set_landscape_lighting, docs/sky.md "SkyClock").
 struct LightingState {
   float ambient_level = 0.4f;                // L, already >= 0.2 unless an override set it lower
   Color8 ambient_color{255, 255, 255, 255};  // A, bytes
@@ -25,7 +29,8 @@ struct LightingState {
   Color8 sun_color{255, 255, 255, 255};  // C, bytes
 };
 
-// A linear colour, one float per channel (what retail stores per terrain vertex, spec §4.9).
+// A linear colour, one float per channel (what retail stores per terrain vertex,
+// CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain").
 struct Rgb {
   float r = 0.0f, g = 0.0f, b = 0.0f;
   friend bool operator==(const Rgb&, const Rgb&) = default;
@@ -38,8 +43,12 @@ struct Rgba8 {
 };
 
 enum class LightingModelKind : std::uint8_t {
-  kRetailTerrain,  // spec §4.9: min(1, C/255·max(0, N·S) + L·A/255)
-  kRetailObject,   // spec §5: D3D fixed function, ambient L + 0.2·|S|, quantised
+  // CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain"): min(1, C/255·max(0, N·S) +
+  // L·A/255)
+  kRetailTerrain,
+  // PrimD3DRender::UpdateLightsInternal (docs/lighting.md "retail-object"): D3D fixed function,
+  // ambient L + 0.2·|S|, quantised
+  kRetailObject,
   kSeed,           // the seed design note: floor on N·S and a |S| ambient term
   kLegacyTerrain,  // older clients' terrain
   kLegacyMesh,     // older clients' meshes, per pixel
@@ -49,8 +58,10 @@ enum class LightingModelKind : std::uint8_t {
 struct ACLIGHT_API LightingModel {
   LightingModelKind kind = LightingModelKind::kRetailTerrain;
 
-  // retail-object: SetWorldAmbientLight scales only red (spec §5.4, [uncertain]); false scales
-  // all three channels. `enclosed_cell` uses the fixed 0.2 white ambient of spec §3.7.
+  // retail-object: SetWorldAmbientLight scales only red (SmartBox::SetWorldAmbientLight,
+  // docs/interior.md "Ambient: SetWorldAmbientLight and the red-only switch", [uncertain]); false
+  // scales all three channels. `enclosed_cell` uses the fixed 0.2 white ambient of
+  // CellManager::ChangePosition (docs/sky.md "SkyClock").
   bool red_only_ambient = true;
   bool enclosed_cell = false;
 
@@ -60,8 +71,9 @@ struct ACLIGHT_API LightingModel {
   float ndotl_floor = 0.08f;
   float sun_ambient_scale = 0.2f;
 
-  // retail-object and legacy-sky: the material emissive (luminosity, spec §5.7 item 5), added to
-  // the ambient term. Zero for an ordinary object.
+  // retail-object and legacy-sky: the material emissive (luminosity,
+  // RenderDeviceD3D::SetCurrentMaterial, docs/interior.md "Hardware lights and materials"), added
+  // to the ambient term. Zero for an ordinary object.
   Vec3 emissive{};
 
   // legacy-terrain, legacy-mesh, legacy-sky: the older clients computed cell_ambient =
@@ -110,9 +122,9 @@ ACLIGHT_API FrameLighting make_frame_lighting(const LightingState& state,
 ACLIGHT_API Rgb light_vertex(const FrameLighting& frame, Vec3 normal);
 
 // Float → byte as retail's vertex diffuse: clamp to [0, 1] (NaN → 0), then truncate, not round:
-// byte = trunc(double(c)·255.0) (spec §4.10 item 3). Computed in float so GLSL can reproduce it
-// exactly: k = floor(c·255f); byte = (c·256f − k >= c) ? k : k − 1 (docs/lighting.md "Bytes").
-// Alpha is 255.
+// byte = trunc(double(c)·255.0) (ACRender::landPolyDraw, docs/lighting.md "retail-terrain").
+// Computed in float so GLSL can reproduce it exactly: k = floor(c·255f); byte = (c·256f − k >= c) ?
+// k : k − 1 (docs/lighting.md "Bytes"). Alpha is 255.
 ACLIGHT_API std::uint8_t to_byte(float c);
 ACLIGHT_API Rgba8 to_rgba8(Rgb c);
 

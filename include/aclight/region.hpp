@@ -22,7 +22,8 @@ namespace aclight {
 inline constexpr std::uint32_t kRegionRecordId = 0x13000000u;
 inline constexpr std::uint32_t kRegionPartSky = 0x10u;  // parts_mask bit gating SkyDesc
 
-// ac-formats §3.2. The retail client ignores the 8 scalars and uses these constants.
+// LandDefs (docs/dat.md "Records"). The retail client ignores the 8 scalars and uses these
+// constants.
 struct LandDefs {
   std::int32_t num_block_length = 255;
   std::int32_t num_block_width = 255;
@@ -50,7 +51,7 @@ struct Season {
   friend bool operator==(const Season&, const Season&) = default;
 };
 
-// ac-formats §3.3, retail-behaviour §1.2.
+// GameTime::UnPack (docs/dat.md "Records"; docs/sky.md "Calendar: stateless and stateful").
 struct GameTime {
   double zero_time_of_year = 0.0;
   std::int32_t zero_year = 0;
@@ -63,7 +64,7 @@ struct GameTime {
   friend bool operator==(const GameTime&, const GameTime&) = default;
 };
 
-// ac-formats §3.7 (36 bytes).
+// SkyObject::UnPack (docs/dat.md "Records"), 36 bytes.
 struct SkyObject {
   float begin_time = 0.0f, end_time = 0.0f;
   float begin_angle = 0.0f, end_angle = 0.0f;
@@ -74,7 +75,8 @@ struct SkyObject {
   friend bool operator==(const SkyObject&, const SkyObject&) = default;
 };
 
-// ac-formats §3.9 (24 bytes). Pre-unpack default: everything 0 except transparent = -1.
+// SkyObjectReplace (docs/dat.md "Records"), 24 bytes. Pre-unpack default: everything 0 except
+// transparent = -1.
 struct SkyObjectReplace {
   std::uint32_t object_index = 0;
   std::uint32_t gfx_obj_id = 0;
@@ -85,7 +87,7 @@ struct SkyObjectReplace {
   friend bool operator==(const SkyObjectReplace&, const SkyObjectReplace&) = default;
 };
 
-// ac-formats §3.8, in on-disk order. Colours are 0xAARRGGBB words.
+// SkyTimeOfDay::UnPack (docs/dat.md "Records"), in on-disk order. Colours are 0xAARRGGBB words.
 struct SkyTimeOfDay {
   float begin = 0.0f;
   float dir_bright = 0.0f;
@@ -103,7 +105,8 @@ struct SkyTimeOfDay {
 };
 
 struct DayGroup {
-  float chance_of_occur = 0.0f;  // never read by retail (spec §2.3)
+  // never read by retail (SkyDesc::CalcPresentDayGroup, docs/sky.md "Day groups, brackets, lerps")
+  float chance_of_occur = 0.0f;
   std::string name;
   std::vector<SkyObject> sky_objects;
   std::vector<SkyTimeOfDay> sky_times;  // sorted by begin; retail does not sort
@@ -145,8 +148,8 @@ ACLIGHT_API Result<Region> decode_region(std::span<const std::uint8_t> bytes);
 // Encodes a Region record; encode_region(decode_region(x)) == x byte for byte.
 ACLIGHT_API std::vector<std::uint8_t> encode_region(const Region& region);
 
-// DESIGN.md "Names": a SkyTimeOfDay with both forms of each colour, raw bytes and brightness
-// scalars, and the pre-multiplied compatibility values.
+// docs/architecture.md "Public headers": a SkyTimeOfDay with both forms of each colour, raw bytes
+// and brightness scalars, and the pre-multiplied compatibility values.
 struct SkyKeyframe {
   float begin = 0.0f;
   float dir_bright = 0.0f;

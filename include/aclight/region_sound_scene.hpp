@@ -1,6 +1,7 @@
-// The Region's SoundDesc (parts_mask 0x01) and SceneDesc (parts_mask 0x02), ac-formats §3.11:
-// plain u32/f32 records, decoded so that the TerrainDesc after them can be reached
-// (CRegionDesc::UnPack reads them in this order; docs/terrain-texture.md "Region parts").
+// The Region's SoundDesc (parts_mask 0x01) and SceneDesc (parts_mask 0x02), CSoundDesc::UnPack,
+// CSceneType::unpack (docs/terrain-texture.md "Region parts"): plain u32/f32 records, decoded so
+// that the TerrainDesc after them can be reached (CRegionDesc::UnPack reads them in this order;
+// docs/terrain-texture.md "Region parts").
 #pragma once
 
 #include <cstdint>

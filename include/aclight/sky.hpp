@@ -1,6 +1,7 @@
-// Sky evaluation exactly as retail (spec retail-behaviour §2, §3, §6): day-group choice, keyframe
-// bracketing and interpolation with the retail quirks, fog, sky objects, and SkyClock, the
-// stateful relight driver whose output is one AtmosphereSnapshot per relight.
+// Sky evaluation exactly as retail (SkyDesc, LScape, GameSky, docs/sky.md "Day groups, brackets,
+// lerps", "SkyClock"; docs/gpu.md "Sky pass"): day-group choice, keyframe bracketing and
+// interpolation with the retail quirks, fog, sky objects, and SkyClock, the stateful relight driver
+// whose output is one AtmosphereSnapshot per relight.
 #pragma once
 
 #include <cstddef>
@@ -26,7 +27,7 @@ struct FogState {
   friend bool operator==(const FogState&, const FogState&) = default;
 };
 
-// CelestialPosition (spec §2.7 item 4): one per sky object of the day group.
+// CelestialPosition (SkyDesc::GetSky, docs/gpu.md "Sky pass"): one per sky object of the day group.
 struct SkyObjectState {
   std::uint32_t gfx_id = 0;  // 0: not visible
   std::uint32_t pes_id = 0;
@@ -40,8 +41,8 @@ struct SkyObjectState {
   friend bool operator==(const SkyObjectState&, const SkyObjectState&) = default;
 };
 
-// What a frame uses, produced by each relight (DESIGN.md "Names"). amb_bright is exposed
-// unmultiplied; colours are given raw (bytes) and pre-multiplied.
+// What a frame uses, produced by each relight (docs/architecture.md "Public headers"). amb_bright
+// is exposed unmultiplied; colours are given raw (bytes) and pre-multiplied.
 struct AtmosphereSnapshot {
   double time = 0.0;  // server seconds of the relight (0 when evaluated from a day fraction)
   float t = 0.0f;     // day fraction used for lighting (0.5 under always-daylight)
@@ -64,8 +65,9 @@ struct AtmosphereSnapshot {
   Color8 object_ambient_color{255, 255, 255, 255};
 
   FogState fog;
-  // FOGENABLE as the device would have it (spec §3.3 item 4, §7 item 2): on once a tick ran with
-  // the user's fog option on, even when `fog.enabled` is false (retail keeps the last range).
+  // FOGENABLE as the device would have it (LScape::UseTime, docs/sky.md "SkyClock"; docs/gpu.md
+  // "Fog"): on once a tick ran with the user's fog option on, even when `fog.enabled` is false
+  // (retail keeps the last range).
   bool fog_on = false;
   std::vector<SkyObjectState> sky_objects;
 
@@ -86,7 +88,7 @@ struct SkyOptions {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Day group (spec §2.3, ac-formats §5.3).
+// Day group (SkyDesc::CalcPresentDayGroup, docs/sky.md "Day groups, brackets, lerps").
 
 // x = (uint32)(1782775218·(d + P·Y) − 1967253934), 32-bit wrapping.
 ACLIGHT_API std::uint32_t day_group_hash(std::int32_t day, std::int32_t days_per_year,
@@ -98,7 +100,7 @@ ACLIGHT_API int present_day_group(const SkyDesc& sky, const CalendarTime& when,
                                   std::int32_t days_per_year);
 
 // ---------------------------------------------------------------------------------------------
-// Keyframe bracketing (spec §2.4).
+// Keyframe bracketing (DayGroup::GetTimeOfDay, docs/sky.md "Day groups, brackets, lerps").
 struct Bracket {
   std::size_t before = 0;  // index into DayGroup::sky_times
   std::size_t after = 0;   // keys[0] from the last (or only) key
@@ -108,26 +110,29 @@ struct Bracket {
 ACLIGHT_API std::optional<Bracket> bracket(const DayGroup& group, float t,
                                            const SkyOptions& options = {});
 
-// Per-byte colour lerp of spec §2.5 item 2: low8(trunc((A − B)·r + B)) for R, G, B; alpha 0xFF.
+// Per-byte colour lerp of SkyDesc::GetLighting (docs/sky.md "Day groups, brackets, lerps"):
+// low8(trunc((A − B)·r + B)) for R, G, B; alpha 0xFF.
 ACLIGHT_API Color8 lerp_color(Color8 before, Color8 after, float ratio,
                               const SkyOptions& options = {});
 
 // ---------------------------------------------------------------------------------------------
-// Lighting (spec §2.5): ambient level and colour, sun vector (length dir_bright) and colour.
-// No keyframes: ambient 0.3f, colours 0xFFFFFFFF, sun (0.5f, 0, 0.8f).
+// Lighting (SkyDesc::GetLighting, docs/sky.md "Day groups, brackets, lerps"): ambient level and
+// colour, sun vector (length dir_bright) and colour. No keyframes: ambient 0.3f, colours
+// 0xFFFFFFFF, sun (0.5f, 0, 0.8f).
 ACLIGHT_API LightingState interpolate_lighting(const DayGroup& group, float t,
                                                const SkyOptions& options = {});
 
-// The lerped sun angles in degrees (spec §2.5 items 4–5, before the radian conversion): what
-// GetLighting feeds to sin/cos. Defaults (no keyframes) are those of the fallback vector
-// (0.5, 0, 0.8): heading 90, pitch atan2(0.8, 0.5).
+// The lerped sun angles in degrees (SkyDesc::GetLighting, docs/sky.md "Day groups, brackets,
+// lerps", before the radian conversion): what GetLighting feeds to sin/cos. Defaults (no keyframes)
+// are those of the fallback vector (0.5, 0, 0.8): heading 90, pitch atan2(0.8, 0.5).
 struct SunAngles {
   double heading = 0.0;  // compass degrees, not wrapped
   double pitch = 0.0;    // degrees above the horizon
 };
 ACLIGHT_API SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options = {});
 
-// Fog (spec §2.6): nullopt unless both bracketing keyframes have world_fog != 0.
+// Fog (SkyDesc::GetWorldFog, docs/gpu.md "Fog"): nullopt unless both bracketing keyframes have
+// world_fog != 0.
 ACLIGHT_API std::optional<FogState> interpolate_fog(const DayGroup& group, float t,
                                                     const SkyOptions& options = {});
 // The fog the device holds at t when the player has been outdoors since before t (LScape::UseTime
@@ -138,15 +143,18 @@ ACLIGHT_API std::optional<FogState> interpolate_fog(const DayGroup& group, float
 // bracket of the group defines fog.
 ACLIGHT_API FogState held_fog(const DayGroup& group, float t, const SkyOptions& options = {});
 
-// Sky objects (spec §2.7): one CelestialPosition per sky object of the group, with the window,
-// the arc rotation and the replaces of the previous keyframe (lerps need the next keyframe too).
+// Sky objects (SkyDesc::GetSky, docs/gpu.md "Sky pass"): one CelestialPosition per sky object of
+// the group, with the window, the arc rotation and the replaces of the previous keyframe (lerps
+// need the next keyframe too).
 ACLIGHT_API std::vector<SkyObjectState> sky_objects(const DayGroup& group, float t,
                                                     const SkyOptions& options = {});
 
-// The object ambient intensity of spec §3.4 item 4 / §3.7: float(sqrt(z² + y² + x²)·0.2 + level).
+// The object ambient intensity of LScape::set_landscape_lighting, CellManager::ChangePosition
+// (docs/sky.md "SkyClock"): float(sqrt(z² + y² + x²)·0.2 + level).
 ACLIGHT_API float object_ambient_intensity(float ambient_level, Vec3 sun);
 
-// Retail LScape minimum ambient level LSCAPE_LIGHT_MINIMUM (spec §3.1).
+// Retail LScape minimum ambient level LSCAPE_LIGHT_MINIMUM (LScape::LScape, docs/sky.md
+// "SkyClock").
 inline constexpr float kMinAmbientLevel = 0.2f;
 
 // ---------------------------------------------------------------------------------------------
@@ -170,9 +178,11 @@ ACLIGHT_API void set_snapshot_lighting(AtmosphereSnapshot& snapshot, float ambie
                                        const LightingState& lighting);
 
 // ---------------------------------------------------------------------------------------------
-// SkyClock: the stateful per-frame driver (spec §1.4, §3.2–§3.7, §6.2).
+// SkyClock: the stateful per-frame driver (GameTime::UseTime, SmartBox::UseTime, LScape::UseTime,
+// GameSky::UseTime, docs/sky.md "Calendar: stateless and stateful", "SkyClock"; docs/gpu.md "Sky
+// pass").
 
-// Server "environs" option values (spec §3.6).
+// Server "environs" option values (CPlayerSystem::Handle_Admin__Environs, docs/sky.md "SkyClock").
 struct EnvironsOverride {
   float ambient_level = 0.0f;
   std::uint32_t ambient_color = 0;  // 0xAARRGGBB
@@ -208,26 +218,29 @@ class ACLIGHT_API SkyClock {
   Update advance(double now);
   const AtmosphereSnapshot& snapshot() const { return snap_; }
 
-  // LScape::SetDay (spec §3.5): pins lighting to t = 0.5 and forces a relight on the next frame.
+  // LScape::SetDay (docs/sky.md "SkyClock"): pins lighting to t = 0.5 and forces a relight on the
+  // next frame.
   void set_always_daylight(bool on);
   bool always_daylight() const { return always_daylight_; }
 
-  // Handle_Admin__Environs (spec §3.6). Option 0 turns the override off; 101–124 and unknown
-  // options change nothing (returns false).
+  // CPlayerSystem::Handle_Admin__Environs (docs/sky.md "SkyClock"). Option 0 turns the override
+  // off; 101–124 and unknown options change nothing (returns false).
   bool set_environs(int option);
   void set_override(const EnvironsOverride& values);  // custom values, transition restarts
   void clear_override();
   bool override_enabled() const { return override_enabled_; }
   float override_transition() const { return transition_; }
 
-  // CellManager::ChangePosition (spec §3.7): outdoor (or seen_outside) cells take the landscape
-  // object light, enclosed cells a fixed 0.2 white.
+  // CellManager::ChangePosition (docs/sky.md "SkyClock"): outdoor (or seen_outside) cells take the
+  // landscape object light, enclosed cells a fixed 0.2 white.
   void change_cell(bool outdoor_or_seen_outside);
   // LScape::release_all / reload: while false, LScape::UseTime does nothing (dungeons).
   void set_landscape_loaded(bool loaded) { landscape_loaded_ = loaded; }
-  // The player's "disable distance fog" option (m_fFogEnabled, spec §3.3 item 4).
+  // The player's "disable distance fog" option (m_fFogEnabled, LScape::UseTime, docs/sky.md
+  // "SkyClock").
   void set_fog_enabled(bool on) { fog_enabled_ = on; }
-  // GameTime.TimeZeroDelta (spec §1.1 item 3); forces the hour to be recomputed.
+  // GameTime.TimeZeroDelta (GameSky::OnTimeAdjustment, docs/sky.md "Calendar: stateless and
+  // stateful"); forces the hour to be recomputed.
   void set_time_zero_delta(double seconds);
 
   // The GameTime state after the last advance (the constructor state before any).

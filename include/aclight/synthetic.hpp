@@ -14,7 +14,8 @@
 
 namespace aclight {
 
-// A monotonic 256-entry height table in [0, 800] (retail's accepted range, ac-formats §3.2).
+// A monotonic 256-entry height table in [0, 800] (retail's accepted range, LandDefs, docs/dat.md
+// "Records").
 ACLIGHT_API std::array<float, 256> synthetic_height_table();
 
 // A region with the Dereth calendar shape (16 hours, 6 week days, 12 months) and `day_groups`

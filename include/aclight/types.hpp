@@ -10,8 +10,8 @@ struct Vec3 {
   friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
-// CPolygon's plane: unit normal N and offset d with N·p + d = 0 (spec §4.7). Terrain triangles,
-// asset polygons and BSP nodes share it.
+// CPolygon's plane: unit normal N and offset d with N·p + d = 0 (CPolygon::make_plane, AdjPlanes,
+// docs/terrain.md). Terrain triangles, asset polygons and BSP nodes share it.
 struct Plane {
   Vec3 n;
   float d = 0.0f;
@@ -19,7 +19,8 @@ struct Plane {
 };
 
 // A colour as the retail client stores it: RGBAUnion, the 32-bit word 0xAARRGGBB
-// (spec retail-behaviour §0.2; bytes in file order b, g, r, a). Channels are unsigned 0..255.
+// (RGBColor::SetColor32, docs/sky.md "Pre-multiplied colours"; bytes in file order b, g, r, a).
+// Channels are unsigned 0..255.
 struct Color8 {
   std::uint8_t r = 0, g = 0, b = 0, a = 0xFF;
 
@@ -33,7 +34,8 @@ struct Color8 {
   friend bool operator==(const Color8&, const Color8&) = default;
 };
 
-// float(1/255) = 0x3B808081, the retail byte→float factor (spec §0.1 table, §0.2).
+// float(1/255) = 0x3B808081, the retail byte→float factor (RGBColor::SetColor32, docs/lighting.md
+// "Float versus x87 double"; docs/sky.md "Pre-multiplied colours").
 inline constexpr float kByteToFloat = 0.0039215689f;
 
 }  // namespace aclight

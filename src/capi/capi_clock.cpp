@@ -1,4 +1,5 @@
-// C API: the frame-loop clock over SkyClock (spec retail-behaviour §1.4, §3.2–§3.6).
+// C API: the frame-loop clock over SkyClock (GameTime::UseTime, SmartBox::UseTime, LScape::UseTime,
+// docs/sky.md "Calendar: stateless and stateful", "SkyClock").
 #include <cmath>
 #include <memory>
 

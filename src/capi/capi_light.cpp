@@ -1,4 +1,6 @@
-// C API: per-vertex lighting through the batch kernels (light_vertices, spec §4.9, §5).
+// C API: per-vertex lighting through the batch kernels (light_vertices,
+// CLandBlockStruct::calc_lighting, PrimD3DRender::UpdateLightsInternal, docs/lighting.md
+// "retail-terrain", "retail-object").
 #include <cstring>
 #include <limits>
 #include <span>

@@ -1,4 +1,5 @@
-// C API: regions and the sky at a moment (snapshot_at, spec retail-behaviour §2, §3.4).
+// C API: regions and the sky at a moment (snapshot_at, SkyDesc, LScape::set_landscape_lighting,
+// docs/sky.md "Day groups, brackets, lerps", "SkyClock").
 #include <cmath>
 #include <memory>
 #include <string>

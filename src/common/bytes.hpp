@@ -131,13 +131,13 @@ class ByteReader {
     std::memcpy(&d, &b, 8);
     return d;
   }
-  // Skips to the next multiple of 4 relative to the start of the record (spec ac-formats §1.4).
+  // Skips to the next multiple of 4 relative to the start of the record (docs/dat.md "Records").
   void align4(const char* field) {
     std::size_t pad = (4 - (pos_ & 3)) & 3;
     if (!need(pad, field)) return;
     pos_ += pad;
   }
-  // PString (spec ac-formats §2): u16 length, 0xFFFF escape to a u32 length, bytes, align 4.
+  // PString (docs/dat.md "Records"): u16 length, 0xFFFF escape to a u32 length, bytes, align 4.
   std::string pstring(const char* field) {
     std::size_t start = pos_;
     std::uint32_t len = u16(field);
@@ -206,7 +206,7 @@ class ByteWriter {
     u32(static_cast<std::uint32_t>(b));
     u32(static_cast<std::uint32_t>(b >> 32));
   }
-  // Pad bytes are written as zero (the retail client zeroes them too, spec ac-formats §1.4).
+  // Pad bytes are written as zero (the retail client zeroes them too, docs/dat.md "Records").
   void align4() {
     while (out_.size() & 3) out_.push_back(0);
   }

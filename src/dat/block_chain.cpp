@@ -1,6 +1,7 @@
-// Block-chain reads (spec ac-formats §1.2): each block is a u32 link to the next block followed
-// by block_size - 4 payload bytes. A link with bit 31 set marks a free block and aborts the read
-// (retail behaviour); a chain that revisits a block, leaves the file or ends early is an error.
+// Block-chain reads (docs/dat.md "Block chains"): each block is a u32 link to the next block
+// followed by block_size - 4 payload bytes. A link with bit 31 set marks a free block and aborts
+// the read (retail behaviour); a chain that revisits a block, leaves the file or ends early is an
+// error.
 #include <algorithm>
 #include <cstdio>
 #include <unordered_set>

@@ -1,7 +1,7 @@
-// The B-tree directory (spec ac-formats §1.3): nodes of 62 branches, a count and 61 entries.
-// Leaf rule: Branches[0] == 0 (0xCDCDCDCD, DRW's filler, also counts as "no child"). An internal
-// node with N entries uses exactly N+1 branches; the slots after them may hold stale values and
-// are never read. Ids compare as unsigned 32-bit.
+// The B-tree directory (BTree::Search, docs/dat.md "B-tree"): nodes of 62 branches, a count and 61
+// entries. Leaf rule: Branches[0] == 0 (0xCDCDCDCD, DRW's filler, also counts as "no child"). An
+// internal node with N entries uses exactly N+1 branches; the slots after them may hold stale
+// values and are never read. Ids compare as unsigned 32-bit.
 #include <algorithm>
 #include <unordered_set>
 
@@ -26,7 +26,7 @@ Status read_node(const DatFile::Impl& f, std::uint32_t offset, std::uint64_t id,
   for (std::uint32_t i = 0; i < node.count; ++i, e += f.entry_size) {
     DatEntry& d = node.entries[i];
     if (f.header.pre_tod) {
-      // §1.5: 12-byte entries: id, first-block offset, length.
+      // Pre-ToD (docs/dat.md "B-tree"): 12-byte entries: id, first-block offset, length.
       d = DatEntry{load_u32_le(e), 0, load_u32_le(e + 4), load_u32_le(e + 8), 0, 0};
     } else {
       d.flags = load_u32_le(e);
@@ -95,7 +95,7 @@ Result<DatEntry> DatFile::find(std::uint32_t id) const {
     }
     path[depth] = offset;
     ACLIGHT_TRY(dat::read_node(f, offset, id, node));
-    // Binary search on unsigned ids (spec §1.3 lookup step 2).
+    // Binary search on unsigned ids (BTree::Search, docs/dat.md "B-tree").
     const DatEntry* begin = node.entries;
     const DatEntry* end = node.entries + node.count;
     const DatEntry* it = std::lower_bound(

@@ -1,4 +1,4 @@
-// DatFile: mapping, header validation (spec ac-formats §1.1, §1.5) and record reads.
+// DatFile: mapping, header validation (docs/dat.md "Header checks") and record reads.
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -51,8 +51,8 @@ Status parse_header(DatFile::Impl& f) {
     f.node_size = 62 * 4 + 4 + 61 * 24;
     f.entry_size = 24;
   } else if (f.size >= kDatHeaderOffsetPreTod + 44 && u32_at(kDatHeaderOffsetPreTod) == kDatMagic) {
-    // §1.5: magic, block size, file size, iteration, free head, free tail, free count, root,
-    // 3 unknown u32.
+    // docs/dat.md "Header checks": magic, block size, file size, iteration, free head, free tail,
+    // free count, root, 3 unknown u32.
     base = kDatHeaderOffsetPreTod;
     h.pre_tod = true;
     h.magic = u32_at(base);
@@ -127,7 +127,8 @@ Result<DatFile> DatFile::open(const std::string& path) {
   }
   impl->size = static_cast<std::size_t>(st.st_size);
   if (impl->size > 0x7FFFFFFFu) {
-    // Offsets and the header's file size are i32 (§1.1); the reader maps at most 2 GiB.
+    // Offsets and the header's file size are i32 (docs/dat.md "Header checks"); the reader maps at
+    // most 2 GiB.
     impl->size = 0x7FFFFFFFu;
   }
   if (impl->size > 0) {

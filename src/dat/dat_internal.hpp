@@ -1,4 +1,5 @@
-// Private pieces of the DAT reader shared by its source files (spec ac-formats §1).
+// Private pieces of the DAT reader shared by its source files (docs/dat.md "Reading a dat:
+// `DatFile`").
 #pragma once
 
 #include <cstdint>
@@ -45,12 +46,13 @@ inline constexpr std::uint64_t kNoId = ~std::uint64_t{0};
 Error error(const DatFile::Impl& f, ErrorCode code, std::uint64_t id, std::uint64_t offset,
             const std::string& what);
 
-// Reads `size` bytes of the block chain starting at `first` into `out` (spec ac-formats §1.2).
-// `id` and `what` only label errors.
+// Reads `size` bytes of the block chain starting at `first` into `out` (docs/dat.md "Block
+// chains"). `id` and `what` only label errors.
 Status read_chain(const DatFile::Impl& f, std::uint32_t first, std::uint32_t size, std::uint64_t id,
                   const char* what, std::uint8_t* out);
 
-// Inflates a compressed record: u32 uncompressed size, then a zlib stream (spec §1.3).
+// Inflates a compressed record: u32 uncompressed size, then a zlib stream (docs/dat.md
+// "Compression").
 Status inflate_record(const DatFile::Impl& f, const DatEntry& entry,
                       const std::vector<std::uint8_t>& stored, std::vector<std::uint8_t>& out);
 
@@ -62,7 +64,7 @@ struct Node {
   bool leaf() const { return branches[0] == 0 || branches[0] == kDatNoChild; }
 };
 
-// Reads and checks one B-tree node (spec §1.3). `id` labels errors.
+// Reads and checks one B-tree node (BTree::Search, docs/dat.md "B-tree"). `id` labels errors.
 Status read_node(const DatFile::Impl& f, std::uint32_t offset, std::uint64_t id, Node& node);
 
 }  // namespace dat

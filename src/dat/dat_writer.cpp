@@ -1,8 +1,9 @@
-// DatWriter: a fresh dat with a balanced B-tree (spec ac-formats §1.1-§1.3, §1.5).
+// DatWriter: a fresh dat with a balanced B-tree (docs/dat.md "Writing a dat: `DatWriter`").
 //
-// Layout: header block(s), data starting at offset 1024 (what the retail client does for a new
-// dat, §1.1), every record's blocks in id order, then the tree nodes. No free blocks. All leaves
-// sit at the same depth; every node holds at most 61 entries; unused branch and entry slots are 0.
+// Layout: header block(s), data starting at offset 1024 (what the retail client does for a new dat,
+// docs/dat.md "Header checks"), every record's blocks in id order, then the tree nodes. No free
+// blocks. All leaves sit at the same depth; every node holds at most 61 entries; unused branch and
+// entry slots are 0.
 #include <zlib.h>
 
 #include <algorithm>
@@ -98,7 +99,8 @@ Result<std::vector<std::uint8_t>> DatWriter::build() const {
     uniq.push_back(order[i]);
   }
 
-  // Stored bytes (compressed: u32 uncompressed size + zlib stream, compress2 level 9, §1.3).
+  // Stored bytes (compressed: u32 uncompressed size + zlib stream, compress2 level 9, docs/dat.md
+  // "Compression").
   std::vector<std::vector<std::uint8_t>> stored(uniq.size());
   for (std::size_t i = 0; i < uniq.size(); ++i) {
     const DatWriteRecord& r = records_[uniq[i]];
@@ -145,7 +147,7 @@ Result<std::vector<std::uint8_t>> DatWriter::build() const {
   }
   if (end > 0x7FFFFFFFull) {
     return Error{ErrorCode::kUnsupported,
-                 "dat writer: the file would exceed 2 GiB (offsets are i32, spec §1.1)"};
+                 "dat writer: the file would exceed 2 GiB (offsets are i32)"};
   }
 
   std::vector<std::uint8_t> file(static_cast<std::size_t>(end), 0);
@@ -191,7 +193,7 @@ Result<std::vector<std::uint8_t>> DatWriter::build() const {
     write_chain(n.offset, nb);
   }
 
-  // Header (decorative banner at 0, then §1.1 or §1.5 fields).
+  // Header (decorative banner at 0, then the ToD or pre-ToD fields of docs/dat.md "Header checks").
   const char banner[] = "aclight dat writer";
   std::memcpy(file.data(), banner, sizeof banner - 1);
   auto fsize = static_cast<std::uint32_t>(end);

@@ -1,5 +1,5 @@
-// Compressed records (spec ac-formats §1.3): the stored bytes are a u32 uncompressed size and a
-// zlib stream (retail uses zlib uncompress; the writer compress2 at level 9).
+// Compressed records (docs/dat.md "Compression"): the stored bytes are a u32 uncompressed size and
+// a zlib stream (retail uses zlib uncompress; the writer compress2 at level 9).
 #include <zlib.h>
 
 #include "dat/dat_internal.hpp"

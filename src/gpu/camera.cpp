@@ -1,6 +1,7 @@
 // Cameras: the top-down orthographic view that fits the terrain exactly to the image, and a
-// perspective view with the retail field of view (spec §5.1). AC space: +x east, +y north,
-// +z up (spec §0.3); the view matrices map it to OpenGL eye space (−z forward).
+// perspective view with the retail field of view (docs/gpu.md "Renderer (`gl.hpp`)"). AC space: +x
+// east, +y north, +z up (docs/terrain.md); the view matrices map it to OpenGL eye space (−z
+// forward).
 #include <algorithm>
 #include <cmath>
 
@@ -98,8 +99,9 @@ Camera Camera::perspective_view(const TerrainScene& scene, float aspect) {
   Camera c;
   c.view = look_at_matrix(eye, target, Vec3{0.0f, 0.0f, 1.0f});
   c.eye = eye;
-  // Retail: D3DXMatrixPerspectiveFovLH(1.1781294 rad = 67.5°, aspect, 0.1, 4000) (spec §5.1). The
-  // near plane is moved to 1.0 for depth precision; the far plane grows with large scenes.
+  // Retail: D3DXMatrixPerspectiveFovLH(1.1781294 rad = 67.5°, aspect, 0.1, 4000) (docs/gpu.md
+  // "Renderer (`gl.hpp`)"). The near plane is moved to 1.0 for depth precision; the far plane grows
+  // with large scenes.
   c.proj = perspective_matrix(1.1781294, aspect, 1.0, std::max(4000.0, 4.0 * size));
   c.perspective = true;
   return c;

@@ -50,7 +50,7 @@ TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
 }
 
 Color8 terrain_albedo(int type) {
-  // Type names: ac-formats §4.3 (DRW TerrainTextureType). Colours are this project's choice:
+  // Type names: docs/terrain.md (DRW TerrainTextureType). Colours are this project's choice:
   // a plausible mean colour of each texture, so pictures read as landscapes.
   static constexpr Color8 kPalette[32] = {
       {128, 118, 104, 255},  // 0 BarrenRock

@@ -326,7 +326,7 @@ Status read_tex_merge(const json& jm, const std::string& p, TexMerge& m) {
   });
 }
 
-// DESIGN.md "Terrain textures (contract)".
+// docs/terrain-texture.md "Region parts".
 Status read_terrain(const json& jt, const std::string& path, TerrainDesc& t) {
   ACLIGHT_TRY(expect_object(jt, path));
   ACLIGHT_TRY(each(jt, path, "terrain_types", [&](const json& jy, const std::string& q) -> Status {

@@ -1,4 +1,4 @@
-// Region -> JSON (DESIGN.md "Region JSON"). Written by hand rather than through nlohmann::json so
+// Region -> JSON (docs/dat.md "Region JSON"). Written by hand rather than through nlohmann::json so
 // floats can be emitted in float-shortest form (nlohmann prints the double, which for most floats
 // is a long string like 0.15999999642372131).
 #include <cmath>
@@ -301,7 +301,7 @@ void write_alpha_maps(JsonOut& o, const char* k, const std::vector<TerrainAlphaM
   o.end_array();
 }
 
-// DESIGN.md "Terrain textures (contract)": the names of docs/terrain-texture.md "Region parts".
+// docs/terrain-texture.md "Region parts": the key names of the terrain part.
 void write_terrain(JsonOut& o, const TerrainDesc& t) {
   o.begin_object();
   o.key("terrain_types");

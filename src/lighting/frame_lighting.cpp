@@ -1,7 +1,10 @@
 // make_frame_lighting: every model's per-frame constants, computed once per relight (issue 2;
-// spec retail-behaviour §3.4, §3.7, §4.9, §5.3, §5.4). Each model is reduced to the one
-// per-vertex form of light_vertex: d = max(N·sun, floor); rgb = min(sun_rgb·d + ambient_rgb,
-// ceiling). The mapping of each model, and where it rounds, is in docs/lighting.md "Presets".
+// LScape::set_landscape_lighting, CellManager::ChangePosition, CLandBlockStruct::calc_lighting,
+// PrimD3DRender::UpdateLightsInternal, SmartBox::SetWorldAmbientLight (docs/sky.md "SkyClock";
+// docs/lighting.md "retail-terrain", "retail-object"; docs/interior.md "Ambient:
+// SetWorldAmbientLight and the red-only switch"). Each model is reduced to the one per-vertex form
+// of light_vertex: d = max(N·sun, floor); rgb = min(sun_rgb·d + ambient_rgb, ceiling). The mapping
+// of each model, and where it rounds, is in docs/lighting.md "Presets".
 #include <cmath>
 #include <limits>
 
@@ -16,18 +19,21 @@ using detail::byte_to_float;
 using detail::scale_color;
 using lighting_detail::quantise_ambient;
 
-constexpr float kEpsilon = 0.00019999999f;  // F_EPSILON, float 0.0002 (spec §0.1 table)
+// F_EPSILON, float 0.0002 (docs/lighting.md "Float versus x87 double")
+constexpr float kEpsilon = 0.00019999999f;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 double d(float v) {
   return static_cast<double>(v);
 }
 
-// |S| with the sum in the order z, y, x (spec §3.4 item 4, §3.7 calc_object_light).
+// |S| with the sum in the order z, y, x (LScape::set_landscape_lighting,
+// CellManager::ChangePosition's calc_object_light, docs/sky.md "SkyClock").
 double length_zyx(Vec3 s) {
   return std::sqrt(d(s.z) * d(s.z) + d(s.y) * d(s.y) + d(s.x) * d(s.x));
 }
-// |S| with the sum in the order y, z, x (spec §5.3 item 3.1, the D3D sun diffuse).
+// |S| with the sum in the order y, z, x (PrimD3DRender::UpdateLightsInternal, docs/lighting.md
+// "retail-object", the D3D sun diffuse).
 double length_yzx(Vec3 s) {
   return std::sqrt(d(s.y) * d(s.y) + d(s.z) * d(s.z) + d(s.x) * d(s.x));
 }
@@ -44,9 +50,10 @@ Vec3 normalised(Vec3 s, double len) {
               static_cast<float>(d(s.z) / len)};
 }
 
-// spec §4.9 step 3: ar = A.R·f255 kept in double, ag, ab rounded to float; AR = L·ar,
-// AG = ag·L, AB = ab·L in double. light_vertex adds in float, so each term is rounded to float
-// here (the one deliberate departure from retail's x87 evaluation; measured in docs/lighting.md).
+// CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain"): ar = A.R·f255 kept in
+// double, ag, ab rounded to float; AR = L·ar, AG = ag·L, AB = ab·L in double. light_vertex adds in
+// float, so each term is rounded to float here (the one deliberate departure from retail's x87
+// evaluation; measured in docs/lighting.md).
 FrameLighting retail_terrain(const LightingState& s) {
   FrameLighting f;
   f.sun = s.sun;
@@ -57,42 +64,51 @@ FrameLighting retail_terrain(const LightingState& s) {
   f.ambient_rgb =
       Vec3{static_cast<float>(l * ar), static_cast<float>(d(byte_to_float(s.ambient_color.g)) * l),
            static_cast<float>(d(byte_to_float(s.ambient_color.b)) * l)};
-  f.ndotl_floor = 0.0f;  // "If dot < 0, dot = 0" (spec §4.9 step 4.2): no 0.08 floor
+  // "If dot < 0, dot = 0" (CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain"): no
+  // 0.08 floor
+  f.ndotl_floor = 0.0f;
   f.ceiling = 1.0f;      // clamp per channel at most 1.0 (step 4.4)
   return f;
 }
 
-// The D3D fixed-function path for an ordinary object (spec §5.7 item 9): Md = Ma = 1,
-// rgb = clamp01(Me + Ambient_rs + (C/255)·|S|·max(0, N̂·Ŝ)).
+// The D3D fixed-function path for an ordinary object (RenderDeviceD3D::SetCurrentMaterial,
+// docs/interior.md "Hardware lights and materials"): Md = Ma = 1, rgb = clamp01(Me + Ambient_rs +
+// (C/255)·|S|·max(0, N̂·Ŝ)).
 FrameLighting retail_object(const LightingState& s, const LightingModel& m) {
   FrameLighting f;
-  // Ambient intensity and colour: SetWorldAmbientLight(I, colour) (spec §3.4 item 4, §3.7).
+  // Ambient intensity and colour: SetWorldAmbientLight(I, colour) (LScape::set_landscape_lighting,
+  // CellManager::ChangePosition, docs/sky.md "SkyClock").
   float intensity;
   Color8 colour;
   if (m.enclosed_cell) {
-    intensity = 0.2f;                     // spec §3.7: fixed 0.2f
+    // CellManager::ChangePosition (docs/sky.md "SkyClock"): fixed 0.2f
+    intensity = 0.2f;
     colour = Color8{255, 255, 255, 255};  // 0xFFFFFFFF
   } else {
-    // float( sqrt(Sz² + Sy² + Sx²)·0.2 + ambient_level ), in double; 0.2 taken as a double
-    // literal (spec §3.4 item 4 [uncertain]; ≤ 1 ulp of the float, invisible after q()).
+    // float( sqrt(Sz² + Sy² + Sx²)·0.2 + ambient_level ), in double; 0.2 taken as a double literal
+    // (LScape::set_landscape_lighting, docs/sky.md "SkyClock"; [uncertain], ≤ 1 ulp of the float,
+    // invisible after q).
     intensity = static_cast<float>(length_zyx(s.sun) * 0.2 + d(s.ambient_level));
     colour = s.ambient_color;
   }
-  // spec §5.4: rgb = SetColor32(colour); rgb.r ×= I (only red, [uncertain]; the switch scales
-  // all three). Each product formed in double and stored to float.
+  // SmartBox::SetWorldAmbientLight (docs/interior.md "Ambient: SetWorldAmbientLight and the
+  // red-only switch"): rgb = SetColor32(colour); rgb.r ×= I (only red, [uncertain]; the switch
+  // scales all three). Each product formed in double and stored to float.
   float amb[3] = {byte_to_float(colour.r), byte_to_float(colour.g), byte_to_float(colour.b)};
   for (int c = 0; c < 3; ++c) {
     if (c == 0 || !m.red_only_ambient) amb[c] = static_cast<float>(d(amb[c]) * d(intensity));
   }
-  // spec §5.3 item 1: ambientBoostFactor 1.0, q(v) per channel, D3DRS_AMBIENT bytes. The device
-  // turns the bytes back into floats; we use the client's own byte→float (f255), for which
-  // the round trip is lossless (spec §0.2).
+  // PrimD3DRender::UpdateLightsInternal (docs/lighting.md "retail-object"): ambientBoostFactor 1.0,
+  // q(v) per channel, D3DRS_AMBIENT bytes. The device turns the bytes back into floats; we use the
+  // client's own byte→float (f255), for which the round trip is lossless (RGBColor::SetColor32,
+  // docs/sky.md "Pre-multiplied colours").
   f.ambient_rgb = Vec3{byte_to_float(quantise_ambient(amb[0])) + m.emissive.x,
                        byte_to_float(quantise_ambient(amb[1])) + m.emissive.y,
                        byte_to_float(quantise_ambient(amb[2])) + m.emissive.z};
-  // spec §5.3 item 3: the sun is (re)built only when some |S_i| >= 0.0002; Diffuse =
-  // float(sunlight_color × m) with m = sqrt(Sy² + Sz² + Sx²); D3D normalises the direction.
-  // Without a valid sun retail keeps the previous one; we have no history and light nothing.
+  // PrimD3DRender::UpdateLightsInternal (docs/lighting.md "retail-object"): the sun is (re)built
+  // only when some |S_i| >= 0.0002; Diffuse = float(sunlight_color × m) with m = sqrt(Sy² + Sz² +
+  // Sx²); D3D normalises the direction. Without a valid sun retail keeps the previous one; we have
+  // no history and light nothing.
   const Vec3 sv = s.sun;
   if (std::fabs(sv.x) >= kEpsilon || std::fabs(sv.y) >= kEpsilon || std::fabs(sv.z) >= kEpsilon) {
     const double len = length_yzx(sv);

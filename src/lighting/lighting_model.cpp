@@ -26,12 +26,16 @@ LightingModel LightingModel::preset(LightingModelKind kind) {
     case LightingModelKind::kRetailObject:
     case LightingModelKind::kLegacyMesh:
     case LightingModelKind::kLegacySky:
-      // Retail has no floor on N·S (spec §4.9 step 4.2, §10); the legacy mesh and sky formulas
-      // use max(·, 0). ndotl_floor is ignored by these kinds; keep the seed default for clarity.
+      // Retail has no floor on N·S (CLandBlockStruct::calc_lighting, docs/lighting.md
+      // "retail-terrain", "How the older formulas differ from retail"); the legacy mesh and sky
+      // formulas use max(·, 0). ndotl_floor is ignored by these kinds; keep the seed default for
+      // clarity.
       break;
     case LightingModelKind::kSeed:
       m.ndotl_floor = 0.08f;
-      m.sun_ambient_scale = 0.2f;  // spec §10: the retail object factor is 0.2
+      // The retail object factor is 0.2 (docs/lighting.md "How the older formulas differ from
+      // retail")
+      m.sun_ambient_scale = 0.2f;
       break;
     case LightingModelKind::kLegacyTerrain:
       m.ndotl_floor = 0.08f;  // max(dot(N, -sun_dir), 0.08)

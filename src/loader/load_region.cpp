@@ -1,4 +1,4 @@
-// load_region: a REGION argument (DESIGN.md "Command line"). Decided by content, not by name:
+// load_region: a REGION argument (docs/dat.md "Records"). Decided by content, not by name:
 //   "builtin"                    -> builtin_region() (the embedded default)
 //   DAT magic at 0x140 or 0x12C  -> record 0x13000000 of that dat (inflated if compressed)
 //   first u32 = 0x13xxxxxx and version 3 after it -> a raw Region record (`region --encode`)

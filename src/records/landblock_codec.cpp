@@ -1,4 +1,4 @@
-// Landblock record 0xXXYYFFFF (spec ac-formats §4.2, retail-behaviour §4.2): id, has_objects,
+// Landblock record 0xXXYYFFFF (CLandBlockStruct::UnPack, docs/dat.md "Records"): id, has_objects,
 // 81 u16 terrain words, 81 u8 height indices, 1 pad byte = 252 bytes.
 #include "aclight/landblock.hpp"
 #include "common/bytes.hpp"

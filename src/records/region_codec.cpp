@@ -1,8 +1,8 @@
-// Region record 0x13000000 decode/encode (spec ac-formats §3, retail-behaviour §1.2 and §2.1;
-// CRegionDesc::UnPack). Everything up to and including TerrainDesc is decoded into fields (the
-// parts after SkyDesc: records/region_parts_codec.cpp); the rest of the record (RegionMisc) is
-// kept as an opaque tail so that encode_region(decode_region(x)) == x for every record whose
-// alignment padding is zero.
+// Region record 0x13000000 decode/encode (CRegionDesc::UnPack with GameTime::UnPack and
+// SkyDesc::UnPack; docs/dat.md "Records"). Everything up to and including TerrainDesc is decoded
+// into fields (the parts after SkyDesc: records/region_parts_codec.cpp); the rest of the record
+// (RegionMisc) is kept as an opaque tail so that encode_region(decode_region(x)) == x for every
+// record whose alignment padding is zero.
 #include <cstdio>
 
 #include "aclight/region.hpp"
@@ -106,8 +106,8 @@ void decode_day_group(ByteReader& r, DayGroup& g) {
     decode_sky_time(r, k);
     if (r.failed()) return;
     // Retail resolves object_index to sky_objects[object_index] with no bounds check
-    // (retail-behaviour §2.1); an index out of range would be a wild pointer there, so it is an
-    // error here.
+    // (SkyDesc::UnPack, docs/dat.md "Records"); an index out of range would be a wild pointer
+    // there, so it is an error here.
     for (std::size_t i = 0; i < k.sky_obj_replace.size(); ++i) {
       std::uint32_t idx = k.sky_obj_replace[i].object_index;
       if (idx >= g.sky_objects.size()) {
@@ -125,7 +125,7 @@ void decode_day_group(ByteReader& r, DayGroup& g) {
 void decode_sky(ByteReader& r, SkyDesc& s) {
   s.tick_size = r.f64("sky.tick_size");
   s.light_tick_size = r.f64("sky.light_tick_size");
-  r.align4("sky");  // a no-op at this point, as in retail (spec ac-formats §3.5)
+  r.align4("sky");  // a no-op at this point, as in retail (SkyDesc::UnPack, docs/dat.md "Records")
   std::uint32_t n = r.count("sky.day_groups", kMinDayGroup);
   s.day_groups.resize(n);
   for (auto& g : s.day_groups) {
@@ -144,7 +144,8 @@ Result<Region> decode_region(std::span<const std::uint8_t> bytes) {
   std::size_t version_at = r.offset();
   region.version = r.u32("version");
   if (r.failed()) return r.error();
-  // retail-behaviour §2.1 / ac-formats §3.1: the retail client accepts exactly version 3.
+  // SkyDesc::UnPack, CRegionDesc::UnPack (docs/dat.md "Records"): the retail client accepts exactly
+  // version 3.
   if (region.version != 3) {
     return Error{ErrorCode::kBadVersion, r.what() + ": version " + std::to_string(region.version) +
                                              " at byte offset " + std::to_string(version_at) +

@@ -1,8 +1,7 @@
-// SoundDesc, SceneDesc and TerrainDesc (ac-formats §3.11; docs/terrain-texture.md "Region
-// parts"). Field order follows CSoundDesc::UnPack, AmbientSTBDesc::UnPack, CSceneType::unpack,
-// CRegionDesc::UnPack (the terrain types inline), LandSurf::UnPack, TexMerge::UnPack,
-// TMTerrainDesc::UnPack and TerrainTex::UnPack. Every count is checked against the bytes left
-// before anything is allocated.
+// SoundDesc, SceneDesc and TerrainDesc (docs/terrain-texture.md "Region parts"). Field order
+// follows CSoundDesc::UnPack, AmbientSTBDesc::UnPack, CSceneType::unpack, CRegionDesc::UnPack (the
+// terrain types inline), LandSurf::UnPack, TexMerge::UnPack, TMTerrainDesc::UnPack and
+// TerrainTex::UnPack. Every count is checked against the bytes left before anything is allocated.
 #include <string>
 
 #include "records/region_parts.hpp"

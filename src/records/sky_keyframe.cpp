@@ -1,5 +1,5 @@
-// SkyTimeOfDay -> SkyKeyframe (DESIGN.md "Names"): both the raw colours with their brightness
-// scalars and the pre-multiplied compatibility colours.
+// SkyTimeOfDay -> SkyKeyframe (docs/architecture.md "Public headers"): both the raw colours with
+// their brightness scalars and the pre-multiplied compatibility colours.
 #include "aclight/region.hpp"
 #include "common/colour.hpp"
 

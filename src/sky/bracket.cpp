@@ -1,4 +1,4 @@
-// DayGroup::GetTimeOfDay, spec retail-behaviour §2.4 (ac-formats §5.4).
+// DayGroup::GetTimeOfDay (docs/sky.md "Day groups, brackets, lerps").
 #include <algorithm>
 
 #include "aclight/sky.hpp"

@@ -1,6 +1,7 @@
-// The retail calendar, spec retail-behaviour §1.2–§1.8 and ac-formats §5.2. Every expression is
-// evaluated in double (x87 at 53 bits, spec §0.1) and rounded to float only where retail stores a
-// float: present_time_of_day and present_time_in_day_unit.
+// The retail calendar: GameTime (UnPack, CalcDayBegin, CalcTimeOfDay, UseTime, GetDateTimeString;
+// docs/sky.md "Calendar: stateless and stateful"). Every expression is evaluated in double (x87 at
+// 53 bits, docs/lighting.md "Float versus x87 double") and rounded to float only where retail
+// stores a float: present_time_of_day and present_time_in_day_unit.
 #include "aclight/calendar.hpp"
 
 #include <cassert>
@@ -20,11 +21,12 @@ bool usable(const GameTime& gt) {
 }
 
 double year_length_of(const GameTime& gt) {
-  // Spec §1.2 item 5: computed while unpacking, in double.
+  // GameTime::UnPack (docs/sky.md "Calendar: stateless and stateful"): computed while unpacking, in
+  // double.
   return static_cast<double>(gt.day_length) * static_cast<double>(gt.days_per_year);
 }
 
-// GameTime::CalcDayBegin, spec §1.5.
+// GameTime::CalcDayBegin (docs/sky.md "Calendar: stateless and stateful").
 void calc_day_begin_impl(const GameTime& gt, double year_length, double time, CalendarTime& st) {
   const double total = time + gt.zero_time_of_year;  // item 1
   const double y = std::floor(total / year_length);  // item 2 (CRT _floor)
@@ -41,10 +43,11 @@ void calc_day_begin_impl(const GameTime& gt, double year_length, double time, Ca
   st.season = s;
   // Item 7: uses `time`, not `total`.
   st.time_of_day_begin = time - (offset_in_year - static_cast<double>(st.day) * day_length);
-  st.week_day = 0;  // spec §1.7: never computed
+  // current_week_day (docs/sky.md "Calendar: stateless and stateful"): never computed
+  st.week_day = 0;
 }
 
-// GameTime::CalcTimeOfDay, spec §1.6.
+// GameTime::CalcTimeOfDay (docs/sky.md "Calendar: stateless and stateful").
 void calc_time_of_day_impl(const GameTime& gt, double time, CalendarTime& st) {
   const double day_length = static_cast<double>(gt.day_length);
   const double t = (time - st.time_of_day_begin) / day_length;  // item 1, not rounded
@@ -73,7 +76,7 @@ void calc_time_of_day_impl(const GameTime& gt, double time, CalendarTime& st) {
   }
 }
 
-// GameTime::UseTime, spec §1.4.
+// GameTime::UseTime (docs/sky.md "Calendar: stateless and stateful").
 void use_time_step(const GameTime& gt, double year_length, CalendarTime& st, double time) {
   const double day_length = static_cast<double>(gt.day_length);
   st.time = time;
@@ -125,9 +128,10 @@ bool calendar_usable(const GameTime& game_time) {
   return usable(game_time);
 }
 
-// The constructor state of spec §1.3, except that the first event is always due: retail's
-// time_of_next_event = 0 would skip CalcTimeOfDay for a negative first time (CalendarClock keeps
-// that quirk; a stateless query wants the hour of its own time).
+// The constructor state of GameTime::GameTime (docs/sky.md "Calendar: stateless and stateful"),
+// except that the first event is always due: retail's time_of_next_event = 0 would skip
+// CalcTimeOfDay for a negative first time (CalendarClock keeps that quirk; a stateless query wants
+// the hour of its own time).
 CalendarTime fresh_state() {
   CalendarTime st{};
   st.next_event = -std::numeric_limits<double>::infinity();
@@ -172,7 +176,8 @@ bool Calendar::is_night(std::int32_t hour) const {
   return gt_.times_of_day[static_cast<std::size_t>(hour)].is_night != 0;
 }
 
-// Spec §1.8 item 1. strlen semantics: a name stops at its first NUL byte.
+// GameTime::GetDateTimeString (docs/sky.md "Calendar: stateless and stateful"): strlen semantics: a
+// name stops at its first NUL byte.
 std::string Calendar::time_string(const CalendarTime& when) const {
   const std::string_view name = hour_name(when.hour);
   const std::size_t len = std::strlen(std::string(name).c_str());
@@ -180,7 +185,7 @@ std::string Calendar::time_string(const CalendarTime& when) const {
   return std::string(name.substr(0, len));
 }
 
-// Spec §1.8 items 2–3.
+// GameTime::GetDateTimeString: the date string and its 60-character guard.
 std::string Calendar::date_string(const CalendarTime& when) const {
   const auto cstr_len = [](std::string_view s) { return std::strlen(std::string(s).c_str()); };
   const std::string_view season = season_name(when.season);

@@ -1,4 +1,4 @@
-// SkyDesc::CalcPresentDayGroup, spec retail-behaviour §2.3 (ac-formats §5.3). chance_of_occur is
+// SkyDesc::CalcPresentDayGroup (docs/sky.md "Day groups, brackets, lerps"). chance_of_occur is
 // never read: the choice is a uniform hash of the calendar day.
 #include <cstdint>
 

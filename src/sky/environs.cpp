@@ -1,4 +1,4 @@
-// Server "environs" overrides, spec retail-behaviour §3.6 (CPlayerSystem::Handle_Admin__Environs).
+// Server "environs" overrides: CPlayerSystem::Handle_Admin__Environs (docs/sky.md "SkyClock").
 #include "aclight/sky.hpp"
 
 namespace aclight {

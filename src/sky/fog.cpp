@@ -1,4 +1,4 @@
-// SkyDesc::GetWorldFog, spec retail-behaviour §2.6.
+// SkyDesc::GetWorldFog (docs/gpu.md "Fog").
 #include "aclight/sky.hpp"
 
 namespace aclight {

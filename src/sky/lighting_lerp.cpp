@@ -1,4 +1,4 @@
-// SkyDesc::GetLighting, spec retail-behaviour §2.5 (ac-formats §5.4, §6.1).
+// SkyDesc::GetLighting (docs/sky.md "Day groups, brackets, lerps").
 #include <cmath>
 
 #include "aclight/sky.hpp"
@@ -91,8 +91,9 @@ SunAngles sun_angles(const DayGroup& group, float t, const SkyOptions& options) 
 }
 
 float object_ambient_intensity(float ambient_level, Vec3 sun) {
-  // Spec §3.4 item 4 / §3.7: the sum in the order z, y, x, in double; 0.2 taken as a double
-  // literal ([uncertain] float or double; at most 1 ulp of the float result).
+  // LScape::set_landscape_lighting, CellManager::ChangePosition (docs/sky.md "SkyClock"): the sum
+  // in the order z, y, x, in double; 0.2 taken as a double literal ([uncertain] float or double; at
+  // most 1 ulp of the float result).
   const double x = sun.x, y = sun.y, z = sun.z;
   return static_cast<float>(std::sqrt(z * z + y * y + x * x) * 0.2 +
                             static_cast<double>(ambient_level));

@@ -1,4 +1,4 @@
-// SkyClock: the per-frame driver of spec retail-behaviour §1.4 and §3.2–§3.7 (GameTime::UseTime,
+// SkyClock: the per-frame driver of SmartBox::UseTime (docs/sky.md "SkyClock"; GameTime::UseTime,
 // then LScape::UseTime with GameSky::UseTime, the tick / light-tick cadence, the 0.2 minimum, the
 // environs blend, always-daylight and the object ambient).
 #include <cmath>
@@ -10,7 +10,8 @@ namespace aclight {
 
 namespace {
 
-// Spec §3.3 item 3.1.2: out = low8(trunc((double)c − (double)(int)(c − o)·T)), all four bytes.
+// LScape::UseTime (docs/sky.md "SkyClock"): out = low8(trunc((double)c − (double)(int)(c − o)·T)),
+// all four bytes.
 Color8 blend_override(Color8 c, Color8 o, float transition) {
   const double t = transition;
   const auto byte = [t](std::uint8_t cv, std::uint8_t ov) {
@@ -30,8 +31,9 @@ float blend_level(float v, float o, float transition) {
 }  // namespace
 
 SkyClock::SkyClock(SkyClockOptions options) : options_(options) {
-  // Spec §3.1: LScape statics before any region: ambient 0.4f, sun (1.2f, 0, 0.5f), colours 0
-  // (BSS). Fog: the device's cached defaults of spec §7 item 1 (off, white, 0..1000).
+  // LScape::LScape (docs/sky.md "SkyClock"): LScape statics before any region: ambient 0.4f, sun
+  // (1.2f, 0, 0.5f), colours 0 (BSS). Fog: the device's cached defaults (off, white,
+  // 0..1000; docs/gpu.md "Fog").
   set_snapshot_lighting(
       snap_, 0.4f,
       LightingState{0.4f, Color8{0, 0, 0, 0}, Vec3{1.2f, 0.0f, 0.5f}, Color8{0, 0, 0, 0}});
@@ -54,7 +56,8 @@ void SkyClock::clear_region() {
 
 void SkyClock::set_always_daylight(bool on) {
   always_daylight_ = on;
-  next_tick_ = next_light_tick_ = 0.0;  // spec §3.5: the next frame re-lights
+  // LScape::SetDay (docs/sky.md "SkyClock"): the next frame re-lights
+  next_tick_ = next_light_tick_ = 0.0;
 }
 
 bool SkyClock::set_environs(int option) {
@@ -85,7 +88,8 @@ void SkyClock::change_cell(bool outdoor_or_seen_outside) {
     snap_.object_ambient_intensity = object_ambient_intensity(snap_.amb_bright, snap_.sun);
     snap_.object_ambient_color = snap_.amb_color_raw;
   } else {
-    snap_.object_ambient_intensity = 0.2f;  // spec §3.7: fixed white ambient at 0.2f
+    // CellManager::ChangePosition (docs/sky.md "SkyClock"): fixed white ambient at 0.2f
+    snap_.object_ambient_intensity = 0.2f;
     snap_.object_ambient_color = Color8{255, 255, 255, 255};
   }
 }
@@ -96,18 +100,21 @@ void SkyClock::set_time_zero_delta(double seconds) {
 }
 
 SkyClock::Update SkyClock::advance(double now) {
-  // Spec §3.2: both GameTime::UseTime and LScape::UseTime need a GameTime.
+  // SmartBox::UseTime (docs/sky.md "SkyClock"): both GameTime::UseTime and LScape::UseTime need a
+  // GameTime.
   if (!region_) return Update{false, false, snap_};
-  // Spec §1.1 item 3: time = cur_time + clock_offset (always 0) + time_zero_start_delta.
+  // Timer::cur_time (docs/sky.md "Calendar: stateless and stateful"): time = cur_time +
+  // clock_offset (always 0) + time_zero_start_delta.
   const CalendarTime& when = clock_->use_time(now + 0.0 + time_zero_delta_);
   snap_.year = when.year;
   snap_.day = when.day;
-  if (!landscape_loaded_) return Update{false, false, snap_};  // spec §3.3: loaded_cell_id ≠ 0
+  // LScape::UseTime (docs/sky.md "SkyClock"): loaded_cell_id ≠ 0
+  if (!landscape_loaded_) return Update{false, false, snap_};
 
   const SkyDesc* sky = region_->sky ? &*region_->sky : nullptr;
   const bool has_group = sky != nullptr && !sky->day_groups.empty();
   const float t = when.t;  // present_time_of_day
-  // §6.2 every frame: CalcDayGroup, then GetSky.
+  // GameSky::UseTime (docs/gpu.md "Sky pass"), every frame: CalcDayGroup, then GetSky.
   if (has_group) {
     snap_.day_group = present_day_group(*sky, when, region_->game_time.days_per_year);
     const DayGroup& group = sky->day_groups[static_cast<std::size_t>(snap_.day_group)];
@@ -115,7 +122,7 @@ SkyClock::Update SkyClock::advance(double now) {
     snap_.sky_objects = sky_objects(group, t, options_.sky);
   }
 
-  // §3.3 item 3: the tick. Inferred as now >= next_tick ([inferred] in the spec).
+  // LScape::UseTime (docs/sky.md "SkyClock"): the tick. Inferred as now >= next_tick ([inferred]).
   Update up{false, false, snap_};
   if (!(now >= next_tick_) && !options_.continuous_relighting) return up;
   up.ticked = true;
@@ -154,7 +161,7 @@ void SkyClock::light_tick(float t) {
   set_landscape_lighting(level, acol, lit.sun, lit.sun_color, lit.ambient_level, t);
 }
 
-// Spec §3.4.
+// LScape::set_landscape_lighting (docs/sky.md "SkyClock").
 void SkyClock::set_landscape_lighting(float level, Color8 acol, Vec3 sun, Color8 scol, float raw,
                                       float t) {
   LightingState state{level, acol, sun, scol};
@@ -198,7 +205,8 @@ void SkyClock::fog_tick(float t) {
       fog->color = blend_override(fog->color, Color8::from_argb(override_.fog_color), transition_);
       fog->min = blend_level(fog->min, override_.fog_min, transition_);
       fog->max = blend_level(fog->max, override_.fog_max, transition_);
-      transition_ = static_cast<float>(transition_ + 0.04f);  // T advances again (spec §3.3 item 4)
+      // T advances again (LScape::UseTime, docs/sky.md "SkyClock")
+      transition_ = static_cast<float>(transition_ + 0.04f);
     }
   }
   snap_.fog = *fog;

@@ -1,4 +1,5 @@
-// SkyDesc::GetSky, spec retail-behaviour §2.7 (ac-formats §5.4).
+// SkyDesc::GetSky (docs/gpu.md "Sky pass"; the keyframe bracket of docs/sky.md "Day groups,
+// brackets, lerps").
 #include "aclight/sky.hpp"
 
 namespace aclight {

@@ -1,6 +1,6 @@
-// snapshot_at: what one light tick at a given moment produces (spec retail-behaviour §3.3 item 3:
-// GetLighting, then the 0.2 minimum; no environs override), with the fog and sky objects of that
-// moment. The shared entry point of the CLI, the renderer and the C API.
+// snapshot_at: what one light tick at a given moment produces (LScape::UseTime, docs/sky.md
+// "SkyClock": GetLighting, then the 0.2 minimum; no environs override), with the fog and sky
+// objects of that moment. The shared entry point of the CLI, the renderer and the C API.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -19,7 +19,8 @@ void set_snapshot_lighting(AtmosphereSnapshot& s, float ambient_level_raw,
   s.amb_color_raw = lighting.ambient_color;
   s.ambient_color = detail::scale_color(lighting.ambient_color, lighting.ambient_level);
   s.sun = lighting.sun;
-  // |S| as retail recovers it (spec §3.4 item 4): sqrt(z² + y² + x²) in double, stored as float.
+  // |S| as retail recovers it (LScape::set_landscape_lighting, docs/sky.md "SkyClock"): sqrt(z² +
+  // y² + x²) in double, stored as float.
   const double x = lighting.sun.x, y = lighting.sun.y, z = lighting.sun.z;
   s.dir_bright = static_cast<float>(std::sqrt(z * z + y * y + x * x));
   s.dir_color_raw = lighting.sun_color;

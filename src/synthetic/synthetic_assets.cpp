@@ -41,7 +41,7 @@ Region synthetic_sky_region(const Region& base) {
 DatWriterOptions synthetic_portal_dat_options() {
   DatWriterOptions o;
   o.block_size = 1024;
-  o.data_set = 1;  // portal (ac-formats §1.1)
+  o.data_set = 1;  // portal (docs/dat.md "Header checks")
   o.engine_version = 22;
   return o;
 }

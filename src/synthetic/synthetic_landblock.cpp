@@ -61,7 +61,7 @@ class HeightField {
   double sin_xy3_[2 * kLandblockSide - 1];
 };
 
-// Terrain type from height (ac-formats §4.3 type numbers: 16..20 are water).
+// Terrain type from height (docs/terrain.md type numbers: 16..20 are water).
 int type_for(int h) {
   if (h < 55) return 20;   // deep sea
   if (h < 70) return 18;   // shallow sea

@@ -1,5 +1,6 @@
-// A synthetic Dereth-like region (see aclight/synthetic.hpp). The calendar names are those the
-// spec lists for Dereth (ac-formats §3.3); the sky values are made up but plausible.
+// A synthetic Dereth-like region (see aclight/synthetic.hpp). The calendar names are Dereth's
+// (GameTime::UnPack, docs/dat.md "Records"); the sky values are made up
+// but plausible.
 #include <cmath>
 #include <string>
 
@@ -125,8 +126,8 @@ Region synthetic_region(int day_groups, std::uint32_t seed) {
       dg.sky_times.push_back(std::move(k));
     }
   }
-  // SoundDesc, SceneDesc and a TexMerge TerrainDesc shaped like Dereth's (ac-formats §3.11,
-  // docs/terrain-texture.md "Region parts"), with made-up ids.
+  // SoundDesc, SceneDesc and a TexMerge TerrainDesc shaped like Dereth's (CSoundDesc::UnPack,
+  // CSceneType::unpack, docs/terrain-texture.md "Region parts"), with made-up ids.
   r.parts_mask |= kRegionPartSound | kRegionPartScene;
   SoundDesc& sound = r.sound.emplace();
   const std::uint32_t nstb = 1 + rng.below(3);
@@ -173,8 +174,8 @@ Region synthetic_region(int day_groups, std::uint32_t seed) {
     d.tex.detail_tex_tiling = 4;
     d.tex.detail_tex_gid = type < 2 ? 0x05F00200u + type : kInvalidDataId;
   }
-  // RegionMisc (parts_mask 0x200, 6 x u32), left opaque: the end-of-retail values of ac-formats
-  // §3.4.
+  // RegionMisc (parts_mask 0x200, 6 x u32), left opaque: the end-of-retail values read by
+  // CRegionDesc::UnPack (docs/dat.md "Records").
   for (std::uint32_t v : {1u, 0x0600127Du, 0x06000261u, 4u, 0x01000FDEu, 0x01001612u}) {
     for (int b = 0; b < 4; ++b) r.tail.push_back(static_cast<std::uint8_t>(v >> (8 * b)));
   }

@@ -7,7 +7,7 @@ namespace aclight {
 Status write_synthetic_world(const std::string& path, const SyntheticWorldOptions& options) {
   DatWriterOptions wo;
   wo.block_size = options.block_size;
-  wo.data_set = 2;  // cell (ac-formats §1.1)
+  wo.data_set = 2;  // cell (docs/dat.md "Header checks")
   wo.data_subset = 1;
   wo.engine_version = 22;
   DatWriter writer(wo);

@@ -1,4 +1,4 @@
-// LScape::get_block_orient (spec retail-behaviour §4.3 items 1–2).
+// LScape::get_block_orient (docs/terrain.md).
 #include <algorithm>
 #include <cstdlib>
 
@@ -16,10 +16,11 @@ BlockOrient block_orient(int dx, int dy) {
   } else if (d <= 4) {
     o.poly_size = 4;
   } else {
-    o.poly_size = 8;  // trans_dir stays 0 (§4.3 item 1)
+    o.poly_size = 8;  // trans_dir stays 0 (LScape::get_block_orient, docs/terrain.md)
     return o;
   }
-  // §4.3 item 2: v is the poly size; only blocks on the ring at distance v get a direction.
+  // LScape::get_block_orient, CLandBlockStruct::generate (docs/terrain.md): v is the poly size;
+  // only blocks on the ring at distance v get a direction.
   const int v = o.poly_size;
   using D = BlockDirection;
   if (dx == v) {

@@ -1,5 +1,5 @@
-// CLandBlockStruct::generate (spec retail-behaviour §4.3 item 3) followed by the normal pass of
-// calc_lighting (§4.9 steps 1–2).
+// CLandBlockStruct::generate (docs/terrain.md) followed by the normal pass of
+// CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain").
 #include "common/check.hpp"
 #include "terrain/terrain_internal.hpp"
 
@@ -16,7 +16,8 @@ void build_terrain_block(TerrainBlock& out, const Landblock& block,
   out.side_cell_count = 8 / poly_size;
   out.side_vertex_count = out.side_cell_count + 1;
   detail::construct_vertices(out, block, height_table);
-  // TransAdjust only for 1 < cells < 8 with a direction (§4.3 item 3.4).
+  // TransAdjust only for 1 < cells < 8 with a direction (CLandBlockStruct::generate,
+  // docs/terrain.md).
   if (trans_dir != BlockDirection::kInViewerBlock && out.side_cell_count > 1 &&
       out.side_cell_count < 8) {
     detail::trans_adjust(out, block, height_table, trans_dir);

@@ -1,4 +1,4 @@
-// CLandBlockStruct::ConstructPolygons (spec retail-behaviour §4.6 item 5): two triangles per
+// CLandBlockStruct::ConstructPolygons (docs/terrain.md): two triangles per
 // cell, the diagonal chosen by the split hash on global cell coordinates.
 #include "terrain/terrain_internal.hpp"
 
@@ -7,8 +7,8 @@ namespace aclight::detail {
 void construct_polygons(TerrainBlock& out) {
   const int spc = out.side_cell_count;
   const int svc = out.side_vertex_count;
-  // block_x = byte3·8, block_y = byte2·8 (§4.6 item 1). A coarse block's (i, j) are still added
-  // as if they were fine cells (§4.6, last paragraph).
+  // block_x = byte3·8, block_y = byte2·8 (CLandBlockStruct::ConstructPolygons, docs/terrain.md). A
+  // coarse block's (i, j) are still added as if they were fine cells.
   const std::uint32_t block_x = ((out.block_id >> 24) & 0xFFu) * 8u;
   const std::uint32_t block_y = ((out.block_id >> 16) & 0xFFu) * 8u;
   out.sw_to_ne_cut.assign(static_cast<std::size_t>(spc) * spc, 0);

@@ -1,4 +1,4 @@
-// CLandBlockStruct::ConstructVertices (spec retail-behaviour §4.4).
+// CLandBlockStruct::ConstructVertices (docs/terrain.md).
 #include "terrain/terrain_internal.hpp"
 
 namespace aclight::detail {
@@ -7,7 +7,8 @@ void construct_vertices(TerrainBlock& out, const Landblock& block,
                         std::span<const float, 256> height_table) {
   const int svc = out.side_vertex_count;
   const int step = 8 / out.side_cell_count;
-  // poly_size = float(192.0f / (double)side_polygon_count) (§4.4 item 1).
+  // poly_size = float(192.0f / (double)side_polygon_count) (CLandBlockStruct::ConstructVertices,
+  // docs/terrain.md).
   const float poly_len = static_cast<float>(192.0f / static_cast<double>(out.side_cell_count));
   out.positions.resize(static_cast<std::size_t>(svc) * svc);
   out.terrain_type.resize(out.positions.size());

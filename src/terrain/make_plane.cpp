@@ -1,6 +1,6 @@
-// CPolygon::make_plane for a triangle (spec retail-behaviour §4.7 item 2). Retail evaluates on
-// the x87 stack in double (§0.1); the casts to float below are exactly the storage points the
-// spec names, everything else stays double.
+// CPolygon::make_plane for a triangle (docs/terrain.md). Retail evaluates on the x87 stack in
+// double (docs/lighting.md "Float versus x87 double"); the casts to float below are exactly the
+// storage points retail has, everything else stays double.
 #include <cmath>
 
 #include "aclight/terrain.hpp"

@@ -1,5 +1,5 @@
-// The split-diagonal hash of ConstructPolygons (spec retail-behaviour §4.6 items 3–4) and the
-// land cell id (§4.6 item 6).
+// The split-diagonal hash of ConstructPolygons (CLandBlockStruct::ConstructPolygons,
+// docs/terrain.md) and the land cell id.
 #include "aclight/terrain.hpp"
 
 namespace aclight {
@@ -10,7 +10,8 @@ std::uint32_t split_hash(std::uint32_t gx, std::uint32_t gy) {
 }
 
 bool sw_to_ne_cut(std::uint32_t gx, std::uint32_t gy) {
-  // (double)h · 2^-32 >= 0.5 is exactly the top bit of h (§4.6 item 4).
+  // (double)h · 2^-32 >= 0.5 is exactly the top bit of h (CLandBlockStruct::ConstructPolygons,
+  // docs/terrain.md).
   return (split_hash(gx, gy) >> 31) != 0;
 }
 

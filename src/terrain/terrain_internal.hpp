@@ -1,4 +1,4 @@
-// The steps of CLandBlockStruct::generate, one per file (spec retail-behaviour §4.3–§4.6).
+// The steps of CLandBlockStruct::generate, one per file (docs/terrain.md).
 #pragma once
 
 #include "aclight/terrain.hpp"

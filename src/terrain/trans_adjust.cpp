@@ -1,4 +1,4 @@
-// CLandBlockStruct::TransAdjust (spec retail-behaviour §4.5): seam stitching of 4×4 and 2×2
+// CLandBlockStruct::TransAdjust (docs/terrain.md): seam stitching of 4×4 and 2×2
 // blocks against the neighbouring LOD rings.
 #include <algorithm>
 
@@ -8,7 +8,7 @@ namespace aclight::detail {
 
 namespace {
 
-// (z_a + z_b)·0.5 in double, stored as float (§4.5 item 1).
+// (z_a + z_b)·0.5 in double, stored as float (CLandBlockStruct::TransAdjust, docs/terrain.md).
 float avg(float a, float b) {
   return static_cast<float>((static_cast<double>(a) + b) * 0.5);
 }

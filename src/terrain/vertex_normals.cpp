@@ -1,5 +1,5 @@
-// AdjPlanes (spec retail-behaviour §4.7 item 3) and the normal pass of
-// CLandBlockStruct::calc_lighting (§4.9 steps 1–2).
+// AdjPlanes (docs/terrain.md) and the normal pass of
+// CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain").
 #include <cmath>
 
 #include "aclight/terrain.hpp"
@@ -13,10 +13,10 @@ void compute_planes_and_normals(TerrainBlock& block) {
     block.planes[p] =
         make_plane(block.positions[t[0]], block.positions[t[1]], block.positions[t[2]]);
   }
-  // Step 1: unweighted float sums of the plane normals of this block's own polygons, in
-  // polygon order, each add rounded to float. Edge vertices see one side only (§4.9 1.3). The
-  // sums are made in vertex_normals itself (no scratch allocation per block), then normalised
-  // in place.
+  // Step 1: unweighted float sums of the plane normals of this block's own polygons, in polygon
+  // order, each add rounded to float. Edge vertices see one side only
+  // (CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain"). The sums are made in
+  // vertex_normals itself (no scratch allocation per block), then normalised in place.
   std::vector<Vec3>& acc = block.vertex_normals;
   acc.assign(block.positions.size(), Vec3{});
   for (std::size_t p = 0; p < block.triangles.size(); ++p) {

@@ -1,5 +1,6 @@
-// SceneLightingUbo::build (issue 5, DESIGN.md "Names"): the per-frame uniform block. Built every
-// frame from the snapshot, so the ambient is multiplied per frame, never at load time.
+// SceneLightingUbo::build (issue 5, docs/architecture.md "Public headers"): the per-frame uniform
+// block. Built every frame from the snapshot, so the ambient is multiplied per frame, never at load
+// time.
 #include "aclight/ubo.hpp"
 
 #include <cmath>
@@ -44,8 +45,9 @@ SceneLightingUbo SceneLightingUbo::from_frame(const FrameLighting& f, const Ligh
   if (layout == UboLayout::kB) {
     u.cell_ambient = vec4(f.ambient_rgb, static_cast<float>(u.light_count));
   } else if (model.kind == LightingModelKind::kRetailObject || model.baked_cell_ambient) {
-    // The D3D ambient is quantised after the multiply (spec §5.3), and a baked legacy ambient
-    // has no brightness of its own: both travel already multiplied, brightness 1.
+    // The D3D ambient is quantised after the multiply (PrimD3DRender::UpdateLightsInternal,
+    // docs/lighting.md "retail-object"), and a baked legacy ambient has no brightness of its own:
+    // both travel already multiplied, brightness 1.
     u.cell_ambient = vec4(f.ambient_rgb, 1.0f);
   } else {
     const Color8 a = state.ambient_color;

@@ -2,12 +2,14 @@
 // the worker threads:
 //   read      the 252-byte records from the cell dat (or "generate": synthetic_landblock, encoded
 //             as the dat would hold it, so both sources decode the same bytes)
-//   decode    decode_landblock (ac-formats §4.2)
+//   decode    decode_landblock (CLandBlockStruct::UnPack, docs/dat.md "Records")
 //   geometry  build_terrain_block at poly size 1, or at the LOD of the block's ring around the
-//             viewer block (spec retail-behaviour §4.3–§4.9 steps 1–2); only the vertex normals
-//             are kept, in one array (81 per block at poly size 1)
+//             viewer block (CLandBlockStruct::generate and the normal pass of calc_lighting,
+//             docs/terrain.md); only the vertex normals are kept, in one array (81 per block at
+//             poly size 1)
 //   relight   one make_frame_lighting, then light_vertices over every normal into bytes
-//             (spec §4.9 step 4, §4.10 item 3)
+//             (CLandBlockStruct::calc_lighting, truncated as ACRender::landPolyDraw does;
+//             docs/lighting.md "retail-terrain")
 #include <algorithm>
 #include <chrono>
 #include <memory>

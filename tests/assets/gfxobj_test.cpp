@@ -171,7 +171,7 @@ TEST(GfxObj, PhysicsBlockHandTyped) {
   EXPECT_EQ(encode_gfxobj(*g), bytes);
 }
 
-// ac-assets' compressed u32 examples, both directions.
+// The compressed u32 examples of docs/assets.md "Encodings", both directions.
 TEST(GfxObj, CompressedCounts) {
   const std::pair<std::uint32_t, const char*> cases[] = {{0, "00"},
                                                          {0x7F, "7F"},

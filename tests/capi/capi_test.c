@@ -1,5 +1,6 @@
-/* The C API used from C (tests/capi). Expected numbers are worked out from the spec with an
- * independent python3 evaluation (derivations beside each check); argv[1] is a scratch directory.
+/* The C API used from C (tests/capi). Expected numbers are worked out from the documented behaviour
+ * with an independent python3 evaluation (derivations beside each check); argv[1] is a scratch
+ * directory.
  */
 #include <math.h>
 #include <stdio.h>
@@ -81,11 +82,12 @@ static void test_errors(const char* dir) {
   CHECK(strcmp(aclight_last_error(), "") == 0);
 }
 
-/* Builtin region, day group 0 ("Sunny", ac-formats §8.2), t = 0.5: bracket 0.27 → 0.61
- * (spec retail-behaviour §2.4), ratio = float((0.5f − 0.27f)/(0.61f − 0.27f)) = 0.67647058.
- * §2.5: ambient 0.35 (both keys), colour (230,230,255) both keys; dir colour (250,215,151);
- * bright = 0.7 + 0.1·r; pitch = 20 + 70·r degrees, heading 90:
- * sun = (0.295585185, 1.8e-17, 0.708457053). Fog §2.6: both keys 150 / 2400, (195,200,220). */
+/* Builtin region, day group 0 ("Sunny", docs/sky.md "The builtin region"), t = 0.5: bracket 0.27 →
+ * 0.61 (DayGroup::GetTimeOfDay, docs/sky.md "Day groups, brackets, lerps"), ratio = float((0.5f −
+ * 0.27f)/(0.61f − 0.27f)) = 0.67647058. SkyDesc::GetLighting: ambient 0.35 (both keys), colour
+ * (230,230,255) both keys; dir colour (250,215,151); bright = 0.7 + 0.1·r; pitch = 20 + 70·r
+ * degrees, heading 90: sun = (0.295585185, 1.8e-17, 0.708457053). Fog (SkyDesc::GetWorldFog,
+ * docs/gpu.md "Fog"): both keys 150 / 2400, (195,200,220). */
 static void check_noon(const aclight_lighting* l) {
   CHECK_NEAR(l->ambient_level, 0.35f, 0.0);
   CHECK(l->ambient_color[0] == 230 && l->ambient_color[1] == 230 && l->ambient_color[2] == 255);
@@ -117,11 +119,12 @@ static void test_sky_and_light(void) {
   CHECK(aclight_sky_at(region, -1, 0.5f, &l) == ACLIGHT_OK); /* group from the calendar */
   CHECK(l.day_group >= 0 && l.day_group < aclight_region_day_group_count(region));
 
-  /* Retail terrain (spec §4.9): L_c = min(1, C_c/255·max(0, N·S) + L·A_c/255), in float.
-   * N up: dot = Sz = 0.708457053 → (min(1, 0.98039·0.70846 + 0.35·0.90196) = 1, 0.913012862,
-   * 0.76951772). N = (0.6, 0, 0.8): dot = 0.6·Sx + 0.8·Sz → (1, 0.943078876, 0.790633857).
-   * N = (−1, 0, 0): dot < 0 → the ambient alone, 0.35·(230, 230, 255)/255 =
-   * (0.315686285, 0.315686285, 0.349999994). Bytes truncate (§4.10): up → (255, 232, 196). */
+  /* Retail terrain (CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain"): L_c =
+   * min(1, C_c/255·max(0, N·S) + L·A_c/255), in float. N up: dot = Sz = 0.708457053 → (min(1,
+   * 0.98039·0.70846 + 0.35·0.90196) = 1, 0.913012862, 0.76951772). N = (0.6, 0, 0.8): dot = 0.6·Sx
+   * + 0.8·Sz → (1, 0.943078876, 0.790633857). N = (−1, 0, 0): dot < 0 → the ambient alone,
+   * 0.35·(230, 230, 255)/255 = (0.315686285, 0.315686285, 0.349999994). Bytes truncate
+   * (ACRender::landPolyDraw): up → (255, 232, 196). */
   CHECK(aclight_sky_at(region, 0, 0.5f, &l) == ACLIGHT_OK);
   const float normals[9] = {0.0f, 0.0f, 1.0f, 0.6f, 0.0f, 0.8f, -1.0f, 0.0f, 0.0f};
   float rgb[9];
@@ -159,8 +162,8 @@ static void test_sky_and_light(void) {
   aclight_region_close(region);
 }
 
-/* SkyClock cadence (spec §3.3): ticks when now ≥ next_tick (tick_size 3 s), relights when
- * now > next_light_tick (strict; light_tick_size 20 s); both start at 0. */
+/* SkyClock cadence (LScape::UseTime, docs/sky.md "SkyClock"): ticks when now ≥ next_tick (tick_size
+ * 3 s), relights when now > next_light_tick (strict; light_tick_size 20 s); both start at 0. */
 static void test_clock(void) {
   aclight_region* region = NULL;
   CHECK(aclight_region_open("builtin", &region) == ACLIGHT_OK);
@@ -180,8 +183,8 @@ static void test_clock(void) {
   CHECK(aclight_clock_advance(clock, 31.0, &relit) == ACLIGHT_OK);
   CHECK(relit == 1); /* 31 ≥ 16 and 31 > 30 */
 
-  /* Always daylight (§3.4, §3.5): the next frame relights with the noon values of the present
-   * day group. */
+  /* Always daylight (LScape::set_landscape_lighting, LScape::SetDay, docs/sky.md "SkyClock"): the
+   * next frame relights with the noon values of the present day group. */
   CHECK(aclight_clock_set_always_daylight(clock, 1) == ACLIGHT_OK);
   CHECK(aclight_clock_advance(clock, 32.0, &relit) == ACLIGHT_OK);
   CHECK(relit == 1);
@@ -199,8 +202,9 @@ static void test_clock(void) {
   }
   CHECK(aclight_clock_set_always_daylight(clock, 0) == ACLIGHT_OK);
 
-  /* Environs (§3.6): option 1 = ambient 0.4, colour 0x64960000; 105 is a sound, no change. After
-   * 25 transition steps of 0.04 (light and fog ticks both count) the override is taken verbatim. */
+  /* Environs (CPlayerSystem::Handle_Admin__Environs, docs/sky.md "SkyClock"): option 1 = ambient
+   * 0.4, colour 0x64960000; 105 is a sound, no change. After 25 transition steps of 0.04 (light and
+   * fog ticks both count) the override is taken verbatim. */
   int applied = -1;
   CHECK(aclight_clock_set_environs(clock, 105, &applied) == ACLIGHT_OK);
   CHECK(applied == 0);

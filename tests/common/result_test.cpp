@@ -18,7 +18,7 @@ TEST(Result, HoldsValueOrError) {
 }
 
 TEST(Color8, ArgbWordIsAarrggbb) {
-  // spec retail-behaviour §0.2: 0xAARRGGBB, red = bits 16..23.
+  // RGBColor::SetColor32 (docs/sky.md "Pre-multiplied colours"): 0xAARRGGBB, red = bits 16..23.
   Color8 c = Color8::from_argb(0x80C864FFu);
   EXPECT_EQ(c.a, 0x80);
   EXPECT_EQ(c.r, 200);
@@ -32,7 +32,7 @@ TEST(Color8, ByteToFloatFactorIsRetailBits) {
   std::uint32_t bits;
   static_assert(sizeof bits == sizeof f);
   std::memcpy(&bits, &f, sizeof f);
-  EXPECT_EQ(bits, 0x3B808081u);  // spec §0.1 table
+  EXPECT_EQ(bits, 0x3B808081u);  // docs/lighting.md "Float versus x87 double"
 }
 
 }  // namespace aclight

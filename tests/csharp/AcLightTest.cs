@@ -1,6 +1,7 @@
 // The C# binding (bindings/csharp/AcLight.cs) against an installed libaclight, run by mono
-// (tests/csharp/run_csharp.cmake). Expected numbers are worked out by hand from the spec; the
-// lighting ones are those of tests/capi/capi_test.c, whose comments carry the derivation.
+// (tests/csharp/run_csharp.cmake). Expected numbers are worked out by hand from the documented
+// behaviour; the lighting ones are those of tests/capi/capi_test.c, whose comments carry the
+// derivation.
 //
 // Arguments: --layout FILE (the C offsets printed by layout.c), --lib-dir DIR (where the loaded
 // libaclight must come from), --version X.Y.Z, --scratch DIR, --static-lights yes|no (whether
@@ -384,11 +385,11 @@ static class AcLightTest {
     Check(ok, what + ": " + string.Join(",", got) + ", expected " + string.Join(",", expect));
   }
 
-  // The static bake (retail-behaviour of D3DPolyRender::SetStaticLightingVertexColors, worked by
-  // hand): per vertex r = g = b = 0; directional adds color·(L·N·intensity) when L·N > 0; point:
-  // D = Lpos − V, range = falloff·1.3, s = (N·D + 0.5·dist)/1.5, a = s/dist (dist² ≤ 1) else
-  // s/(dist²·dist), w = a·(1 − dist/range)·intensity, add min(w·c, c); spot ignored; clamp 0..1,
-  // bytes truncated, alpha 255.
+  // The static bake (D3DPolyRender::SetStaticLightingVertexColors, docs/interior.md "The
+  // static-light bake", worked by hand): per vertex r = g = b = 0; directional adds
+  // color·(L·N·intensity) when L·N > 0; point: D = Lpos − V, range = falloff·1.3, s = (N·D +
+  // 0.5·dist)/1.5, a = s/dist (dist² ≤ 1) else s/(dist²·dist), w = a·(1 − dist/range)·intensity,
+  // add min(w·c, c); spot ignored; clamp 0..1, bytes truncated, alpha 255.
   static void TestStaticLights(bool available) {
     var white = new Vec3(1f, 1f, 1f);
     var warm = new Vec3(1f, 0.5f, 0.25f);

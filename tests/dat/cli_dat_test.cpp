@@ -1,4 +1,4 @@
-// The dat subcommands of the aclight CLI, run as a user would (DESIGN.md "Command line").
+// The dat subcommands of the aclight CLI, run as a user would (docs/dat.md "Command line").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -1,4 +1,5 @@
-// Dats built byte by byte from the tables of ac-formats §1, independently of DatWriter.
+// Dats built byte by byte from the tables of docs/dat.md "Reading a dat: `DatFile`", independently
+// of DatWriter.
 #include <gtest/gtest.h>
 
 #include "aclight/dat.hpp"
@@ -98,7 +99,7 @@ Handmade two_level(bool pre_tod) {
   std::vector<Handmade::E> e;
   for (auto id : ids) e.push_back({id, h.record(payload_of(id)), 5});
   // Left leaf filled with 0, right leaf with DRW's 0xCDCDCDCD; the root uses 2 branches and
-  // its stale slots hold garbage that must never be followed (spec §1.3).
+  // its stale slots hold garbage that must never be followed (BTree::Search, docs/dat.md "B-tree").
   std::uint32_t left = h.node({}, {e[0], e[1]}, 0);
   std::uint32_t right = h.node({}, {e[3], e[4]}, kDatNoChild);
   std::uint32_t root = h.node({left, right, right, 0x12345678u}, {e[2]}, 0x0BADF00Du);

@@ -1,5 +1,5 @@
-// One test per malformed case of issue 3 / DESIGN.md "Errors": each asserts its ErrorCode and
-// that the message names the file, the record id and the byte offset.
+// One test per malformed case of issue 3 / docs/architecture.md "Errors": each asserts its
+// ErrorCode and that the message names the file, the record id and the byte offset.
 #include <gtest/gtest.h>
 
 #include "aclight/dat.hpp"

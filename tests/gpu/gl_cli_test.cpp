@@ -29,13 +29,14 @@ TEST(GlCliTests, FlatTopNoonIsTheRetailTruncatedNoonColour) {
   ASSERT_TRUE(img.ok()) << img.error().message;
   EXPECT_EQ(img->width, 768);
   EXPECT_EQ(img->height, 768);
-  // Independent derivation (python3 from data/builtin_region.json and spec §2.4, §2.5, §4.9,
-  // §4.10): t = 0.5 lies between Sunny's keys 0.27 and 0.61, ratio = float(0.23/0.34) =
-  // 0.6764705777; ambient L = 0.35f, colours (230,230,255) and sun (250,215,151) unchanged;
-  // bright = 0.7 + 0.1·ratio, pitch = float((20 + 70·ratio)·π/180), S.z = float(bright·sin(pitch))
-  // = 0.70845705. A flat vertex has N = (0,0,1): N·S = S.z; per channel
-  // c = min(1, float(float(C/255)·S.z) + ambient) → R 1.0, G 0.9113.., B 0.7707..;
-  // bytes trunc(c·255) = (255, 232, 196).
+  // Independent derivation (python3 from data/builtin_region.json and DayGroup::GetTimeOfDay,
+  // SkyDesc::GetLighting, CLandBlockStruct::calc_lighting, docs/sky.md "Day groups, brackets,
+  // lerps"; docs/lighting.md "retail-terrain", ACRender::landPolyDraw): t = 0.5 lies between
+  // Sunny's keys 0.27 and 0.61, ratio = float(0.23/0.34) = 0.6764705777; ambient L = 0.35f, colours
+  // (230,230,255) and sun (250,215,151) unchanged; bright = 0.7 + 0.1·ratio, pitch = float((20 +
+  // 70·ratio)·π/180), S.z = float(bright·sin(pitch)) = 0.70845705. A flat vertex has N = (0,0,1):
+  // N·S = S.z; per channel c = min(1, float(float(C/255)·S.z) + ambient) → R 1.0, G 0.9113.., B
+  // 0.7707..; bytes trunc(c·255) = (255, 232, 196).
   long bad = 0;
   for (std::size_t i = 0; i < img->rgba.size(); i += 4) {
     if (img->rgba[i] != 255 || img->rgba[i + 1] != 232 || img->rgba[i + 2] != 196 ||

@@ -9,7 +9,7 @@
 namespace aclight {
 namespace {
 
-// The example of DESIGN.md "Region JSON", with the height table filled in (i * 2).
+// The example of docs/dat.md "Region JSON", with the height table filled in (i * 2).
 std::string design_example() {
   std::string table;
   for (int i = 0; i < 256; ++i) table += (i ? ", " : "") + std::to_string(i * 2) + ".0";
@@ -121,7 +121,7 @@ Error error_of_json(const nlohmann::json& js) {
   return r.ok() ? Error{ErrorCode::kIo, ""} : r.error();
 }
 
-// DESIGN.md "Terrain textures (contract)": the key names of the terrain part, exactly.
+// docs/terrain-texture.md "Region parts": the key names of the terrain part, exactly.
 std::vector<std::string> keys_of(const nlohmann::json& o) {
   std::vector<std::string> k;
   for (auto it = o.begin(); it != o.end(); ++it) k.push_back(it.key());

@@ -1,5 +1,6 @@
 // `aclight terrain-texture`, run as a user would against a portal dat (region + textures) and a
-// cell dat built here from the encoders. Expected choices: retail-terrain-texture §6.3.
+// cell dat built here from the encoders. Expected choices: the west-road example
+// (docs/terrain-texture.md "Worked examples").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -77,7 +78,8 @@ class CliTerrainTexture : public ::testing::Test {
     }
     portal_ = dir_.file("portal.dat");
     ASSERT_TRUE(w.write(portal_).ok());
-    // Landblock 0xA9B4: grass, and cell (3, 5) has §6.3's corners.
+    // Landblock 0xA9B4: grass, and cell (3, 5) has the corners of the west-road example
+    // (docs/terrain-texture.md "Worked examples").
     Landblock b;
     b.id = landblock_id(0xA9, 0xB4);
     b.terrain.fill(word(1));

@@ -1,5 +1,5 @@
-// Test fixture: Dereth's end-of-retail TexMerge as retail-terrain-texture §1.8 lists it (maps
-// and their codes in list order; 33 descriptors for types 0..32, tiling 2, road 0x05001458).
+// Test fixture: Dereth's end-of-retail TexMerge as docs/terrain-texture.md "Region parts" lists it
+// (maps and their codes in list order; 33 descriptors for types 0..32, tiling 2, road 0x05001458).
 #pragma once
 
 #include "aclight/terrain_desc.hpp"

@@ -1,6 +1,6 @@
-// LandSurfCache against retail-terrain-texture §2.3: one surface per pcode, counted by its
-// cells, slots from an array of 40 growing by 40 (first empty slot), freed at zero; failed builds
-// cached without a texture; aclight's memory bound.
+// LandSurfCache against LandSurf (docs/terrain-texture.md "The cache"): one surface per pcode,
+// counted by its cells, slots from an array of 40 growing by 40 (first empty slot), freed at zero;
+// failed builds cached without a texture; aclight's memory bound.
 #include "aclight/land_surf_cache.hpp"
 
 #include <gtest/gtest.h>

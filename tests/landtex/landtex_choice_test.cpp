@@ -1,5 +1,7 @@
-// The palette code, layer, road and alpha-map choices against retail-terrain-texture §2.2-§2.7,
-// the worked examples of §6 and the test vectors of §7.1 (numbers copied from the spec).
+// The palette code, layer, road and alpha-map choices against LandSurf, TexMerge::GetTerrain,
+// TexMerge::GetRoadCode (docs/terrain-texture.md "Palette code", "The cache", "The merge", "Layers,
+// roads and alpha maps"), the worked examples and the hash vectors of docs/terrain-texture.md
+// "Worked examples".
 #include <gtest/gtest.h>
 
 #include "aclight/landtex.hpp"
@@ -15,12 +17,14 @@ std::uint16_t word(std::uint32_t type, std::uint32_t road = 0) {
 }
 
 TEST(PaletteCode, WorkedExamples) {
-  // §6.1: SW, SE grass; NE, NW dirt.
+  // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples"): SW, SE grass;
+  // NE, NW dirt.
   EXPECT_EQ(palette_code({word(kGrass), word(kGrass), word(kDirt), word(kDirt)}, 1), 0x10008508u);
-  // §6.2: NE dirt only.
+  // The NE-dirt corner example (docs/terrain-texture.md "Worked examples"): NE dirt only.
   EXPECT_EQ(palette_code({word(kGrass), word(kGrass), word(kDirt), word(kGrass)}, 1), 0x10008501u);
   EXPECT_EQ(palette_code({word(kGrass), word(kGrass), word(kDirt), word(kGrass)}, 4), 0x40008501u);
-  // §6.3: §6.1 with roads at SW and NW.
+  // The west-road example (docs/terrain-texture.md "Worked examples"): the grass, grass, dirt, dirt
+  // example with roads at SW and NW.
   EXPECT_EQ(palette_code({word(kGrass, 1), word(kGrass), word(kDirt), word(kDirt, 1)}, 1),
             0x14108508u);
 }
@@ -47,14 +51,17 @@ TEST(PaletteCode, ReadsCornerWordsOfTheBlock) {
 
 TEST(PaletteCode, SingleTextureFlag) {
   EXPECT_TRUE(single_texture(0x10000000u));   // all BarrenRock, no road
-  EXPECT_FALSE(single_texture(0x10008508u));  // §6.1: types differ
-  EXPECT_FALSE(single_texture(0x14108508u));  // §6.3: road values differ
+  // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples"): types differ
+  EXPECT_FALSE(single_texture(0x10008508u));
+  // The west-road example (docs/terrain-texture.md "Worked examples"): road values differ
+  EXPECT_FALSE(single_texture(0x14108508u));
   EXPECT_TRUE(single_texture(0x15508508u));   // all roads 1 with SW non-zero: types ignored
   EXPECT_FALSE(single_texture(0x10500000u));  // SW road 0, others 1: not all zero
 }
 
 TEST(AlphaHash, TestVectors) {
-  // §7.1: pcode, h, index(4), index(3), index(1).
+  // The hash vectors (docs/terrain-texture.md "Worked examples"): pcode, h, index(4),
+  // index(3), index(1).
   struct Row {
     std::uint32_t pcode, h, i4, i3, i1;
   };
@@ -73,7 +80,8 @@ TEST(AlphaHash, TestVectors) {
 }
 
 TEST(AlphaHash, CornerVariantByNorthEastType) {
-  // §7.1: SW = SE = NW = Grassland, NE = type X: pcode 0x10008401 + 32 X.
+  // The hash vectors (docs/terrain-texture.md "Worked examples"): SW = SE = NW =
+  // Grassland, NE = type X: pcode 0x10008401 + 32 X.
   const std::pair<std::uint32_t, std::uint32_t> table[] = {
       {0, 0}, {2, 2},  {3, 3},  {4, 0},  {5, 2},  {6, 3},  {7, 0}, {8, 1},
       {9, 2}, {10, 3}, {11, 0}, {12, 1}, {13, 2}, {14, 0}, {15, 1}};
@@ -87,14 +95,17 @@ TEST(CodeRotation, IsOneCornerCounterClockwise) {
   EXPECT_EQ(rotate_code(2), 4u);
   EXPECT_EQ(rotate_code(4), 8u);
   EXPECT_EQ(rotate_code(8), 1u);  // NW -> SW (16 - 15)
-  EXPECT_EQ(rotate_code(9), 3u);  // §6.1: 9 -> 3 -> 6 -> 12
+  // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples"): 9 -> 3 -> 6
+  // -> 12
+  EXPECT_EQ(rotate_code(9), 3u);
   EXPECT_EQ(rotate_code(3), 6u);
   EXPECT_EQ(rotate_code(6), 12u);
   EXPECT_EQ(rotate_code(10), 5u);
 }
 
 TEST(TerrainLayers, AllFifteenPatterns) {
-  // §2.5's table; letters A..D are types 1, 8, 15, 20 in corner order SW SE NE NW.
+  // TexMerge::GetTerrain (docs/terrain-texture.md "Layers, roads and alpha maps")'s table; letters
+  // A..D are types 1, 8, 15, 20 in corner order SW SE NE NW.
   const std::uint32_t A = 1, B = 8, C = 15, D = 20;
   struct Row {
     std::array<std::uint32_t, 4> t;
@@ -128,7 +139,7 @@ TEST(TerrainLayers, AllFifteenPatterns) {
 }
 
 TEST(RoadLayers, Table) {
-  // §2.6: mask -> layers.
+  // TexMerge::GetRoadCode (docs/terrain-texture.md "Layers, roads and alpha maps"): mask -> layers.
   const auto roads = [](std::uint32_t mask) {
     std::array<std::uint16_t, 4> w{};
     for (int k = 0; k < 4; ++k) w[k] = word(kGrass, (mask >> k) & 1u ? 2u : 0u);
@@ -146,7 +157,8 @@ TEST(RoadLayers, Table) {
 }
 
 TEST(AlphaChoice, DerethTable) {
-  // §2.7 "Dereth": wanted code -> list, map, rotation (pcode 0x10008508 picks corner index 2).
+  // docs/terrain-texture.md "Layers, roads and alpha maps" "Dereth": wanted code -> list, map,
+  // rotation (pcode 0x10008508 picks corner index 2).
   const TexMerge m = test::dereth_tex_merge();
   const std::uint32_t pcode = 0x10008508u;
   for (auto [code, rotation] : {std::pair{8u, 0u}, {1u, 1u}, {2u, 2u}, {4u, 3u}}) {
@@ -180,7 +192,8 @@ TEST(AlphaChoice, DerethTable) {
 
 TEST(AlphaChoice, WorkedExamples) {
   const TexMerge m = test::dereth_tex_merge();
-  // §6.1: code 12 from the side list, index(1) = 0, r = 3.
+  // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples"): code 12 from
+  // the side list, index(1) = 0, r = 3.
   CellTextureChoice c = choose_cell_texture(m, 0x10008508u);
   ASSERT_FALSE(c.error);
   EXPECT_EQ(c.base, kGrass);
@@ -190,7 +203,8 @@ TEST(AlphaChoice, WorkedExamples) {
   EXPECT_TRUE(c.roads.empty());
   EXPECT_FALSE(c.full_road);
   EXPECT_FALSE(c.single_texture);
-  // §6.2: corner code 4, index(4) = 1 -> 0x0500143E, r = 3; the LOD code picks index 3.
+  // The NE-dirt corner example (docs/terrain-texture.md "Worked examples"): corner code 4, index(4)
+  // = 1 -> 0x0500143E, r = 3; the LOD code picks index 3.
   c = choose_cell_texture(m, 0x10008501u);
   ASSERT_EQ(c.overlays.size(), 1u);
   EXPECT_EQ(c.overlays[0].layer, (TerrainOverlay{kDirt, 4}));
@@ -198,8 +212,9 @@ TEST(AlphaChoice, WorkedExamples) {
   c = choose_cell_texture(m, 0x40008501u);
   ASSERT_EQ(c.overlays.size(), 1u);
   EXPECT_EQ(c.overlays[0].alpha, (AlphaChoice{false, 3, 3, 0x05001440u}));
-  // §6.3: the side overlay as in §6.1, then one road layer, rcode 9: start index(3) = 2 (the
-  // rcode-8 map, no match), then map 0 (rcode 9) at r = 0; CLAMP.
+  // The west-road example (docs/terrain-texture.md "Worked examples"): the side overlay as in the
+  // grass, grass, dirt, dirt example, then one road layer, rcode 9: start index(3) = 2 (the rcode-8
+  // map, no match), then map 0 (rcode 9) at r = 0; CLAMP.
   c = choose_cell_texture(m, 0x14108508u);
   ASSERT_EQ(c.overlays.size(), 1u);
   EXPECT_EQ(c.overlays[0].alpha, (AlphaChoice{true, 0, 3, 0x05001441u}));
@@ -233,7 +248,8 @@ TEST(AlphaChoice, ErrorsNameTheListAndTheMap) {
   ASSERT_FALSE(a.ok());
   EXPECT_NE(a.error().message.find("0x0500143F"), std::string::npos) << a.error().message;
   EXPECT_NE(a.error().message.find("0x10008508"), std::string::npos) << a.error().message;
-  // §6.2's cell (index(4) = 1) through choose_cell_texture: the error is kept with the choice.
+  // The cell of the NE-dirt corner example (docs/terrain-texture.md "Worked examples", index(4) =
+  // 1) through choose_cell_texture: the error is kept with the choice.
   m.corner_terrain_maps[1].tcode = 9;
   const CellTextureChoice c = choose_cell_texture(m, 0x10008501u);
   ASSERT_TRUE(c.error);
@@ -259,7 +275,8 @@ TEST(TerrainTex, FirstMatchElseDescriptorZero) {
 }
 
 TEST(OutputSize, DerethTable) {
-  // §2.4: LandscapeTextureDetail -> N for a full-resolution and an LOD block.
+  // docs/terrain-texture.md "The merge": LandscapeTextureDetail -> N for a full-resolution and an
+  // LOD block.
   const std::pair<int, std::pair<std::uint32_t, std::uint32_t>> rows[] = {
       {0, {1024, 256}}, {1, {1024, 256}}, {2, {512, 128}}, {3, {256, 64}}, {4, {64, 16}}};
   for (auto [detail, n] : rows) {

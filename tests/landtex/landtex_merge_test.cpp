@@ -1,5 +1,7 @@
-// The merge against retail-terrain-texture §2.8-§2.12, §6 and §7.2, with hand-made images whose
-// every expected texel is worked out from the spec's tables (not from the code's walk).
+// The merge (TexMerge::FillTempTexBuffer, ImgTex::CopyCSI, ImgTex::TileCSI, TexMerge::Merge,
+// ImgTex::MergeTexture; docs/terrain-texture.md "The merge") against the worked examples and the
+// merge arithmetic vectors of docs/terrain-texture.md "Worked examples", with hand-made images
+// whose every expected texel is worked out from the documented tables (not from the code's walk).
 #include "aclight/landtex_merge.hpp"
 
 #include <gtest/gtest.h>
@@ -70,7 +72,8 @@ TexMerge small_merge(std::uint32_t base_tex_size, std::uint32_t tiling = 2) {
 }
 
 TEST(MergeByte, TestVectors) {
-  // §7.2: d = (46, 106, 75), s = (60, 90, 125), B, G, R.
+  // The merge arithmetic vectors (docs/terrain-texture.md "Worked examples"): d = (46, 106, 75), s
+  // = (60, 90, 125), B, G, R.
   const Bgr d{46, 106, 75}, s{60, 90, 125};
   const std::pair<std::uint8_t, Bgr> rows[] = {
       {0, {60, 90, 125}},   {64, {56, 94, 112}},  {128, {53, 98, 100}}, {129, {52, 98, 99}},
@@ -80,20 +83,23 @@ TEST(MergeByte, TestVectors) {
     EXPECT_EQ(merge_byte(d.g, s.g, a), want.g) << int(a);
     EXPECT_EQ(merge_byte(d.r, s.r, a), want.r) << int(a);
   }
-  // §6.1 step 6: a = 40 gives (57, 92, 117).
+  // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples"): a = 40 gives
+  // (57, 92, 117).
   EXPECT_EQ(merge_byte(46, 60, 40), 57);
   EXPECT_EQ(merge_byte(106, 90, 40), 92);
   EXPECT_EQ(merge_byte(75, 125, 40), 117);
 }
 
 TEST(Merge, TestVectorsThroughTheWholeMerge) {
-  // The §7.2 rows through a real build: base grass d, overlay dirt s through a uniform alpha.
+  // The merge arithmetic vectors (docs/terrain-texture.md "Worked examples"): their rows through a
+  // real build: base grass d, overlay dirt s through a uniform alpha.
   for (std::uint8_t a : {0, 64, 128, 129, 200, 254, 255}) {
     auto images = std::make_shared<MemoryTerrainImages>();
     ASSERT_TRUE(images->add_colour(solid(kTex + 1, 8, {46, 106, 75})).ok());
     ASSERT_TRUE(images->add_colour(solid(kTex + 8, 8, {60, 90, 125})).ok());
     ASSERT_TRUE(images->add_alpha(alpha_fill(kSide, 8, a)).ok());
-    // §6.1's corners (AABB, overlay code 12 through the side map).
+    // The corners of the grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked
+    // examples"): AABB, overlay code 12 through the side map.
     auto t = merge_cell_texture(small_merge(16), images, 0x10008508u);
     ASSERT_TRUE(t.ok()) << t.error().message;
     const Bgr want = Bgr{merge_byte(46, 60, a), merge_byte(106, 90, a), merge_byte(75, 125, a)};
@@ -104,9 +110,10 @@ TEST(Merge, TestVectorsThroughTheWholeMerge) {
 }
 
 TEST(Merge, WorkedExampleSixOneTexelByTexel) {
-  // §6.1 at N = 1024 with Dereth's TexMerge: grass and dirt 512 x 512, the side map all 255 but
-  // for a = 40 at byte offset 184852 (r = 3 reads it for walk (150, 20), i.e. composite texels
-  // (300..301, 40..41)). Every other texel is grass; those four are (57, 92, 117).
+  // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples") at N = 1024
+  // with Dereth's TexMerge: grass and dirt 512 x 512, the side map all 255 but for a = 40 at byte
+  // offset 184852 (r = 3 reads it for walk (150, 20), i.e. composite texels (300..301, 40..41)).
+  // Every other texel is grass; those four are (57, 92, 117).
   const TexMerge m = test::dereth_tex_merge();
   auto images = std::make_shared<MemoryTerrainImages>();
   ASSERT_TRUE(images->add_colour(solid(0x05001401u, 512, {46, 106, 75})).ok());
@@ -136,9 +143,10 @@ TEST(Merge, WorkedExampleSixOneTexelByTexel) {
 }
 
 TEST(Merge, RotationGeometry) {
-  // §2.11: with walk coordinates (ax, ay) (replicate mode, up = 2), rotation r reads alpha texel
-  // r0 (ax, ay); r1 (w-1-ay, ax); r2 (w-1-ax, h-1-ay); r3 (ay, h-1-ax). One zero byte in an
-  // 8 x 8 map must show the overlay exactly on the 2 x 2 composite block of (ax, ay).
+  // docs/terrain-texture.md "The merge": with walk coordinates (ax, ay) (replicate mode, up = 2),
+  // rotation r reads alpha texel r0 (ax, ay); r1 (w-1-ay, ax); r2 (w-1-ax, h-1-ay); r3 (ay,
+  // h-1-ax). One zero byte in an 8 x 8 map must show the overlay exactly on the 2 x 2 composite
+  // block of (ax, ay).
   const Bgr base{10, 20, 30}, over{200, 150, 100};
   // Wanted corner codes 8, 1, 2, 4 from a tcode-8 map give r = 0, 1, 2, 3.
   const std::array<std::uint16_t, 4> corners[4] = {
@@ -175,7 +183,8 @@ TEST(Merge, RotationGeometry) {
 }
 
 TEST(Merge, ReplicateColourRepeatsEveryWidth) {
-  // §2.10 replicate mode: colour = S(X AND (w-1), Y mod h); a = 0 shows the source exactly.
+  // TexMerge::Merge, ImgTex::MergeTexture (docs/terrain-texture.md "The merge") replicate mode:
+  // colour = S(X AND (w-1), Y mod h); a = 0 shows the source exactly.
   auto images = std::make_shared<MemoryTerrainImages>();
   ASSERT_TRUE(images->add_colour(solid(kTex + 1, 8, {1, 2, 3})).ok());
   ASSERT_TRUE(images->add_colour(gradient(kTex + 8, 8)).ok());
@@ -191,8 +200,9 @@ TEST(Merge, ReplicateColourRepeatsEveryWidth) {
 }
 
 TEST(Merge, BaseTileCopySemantics) {
-  // §2.9: w = h = 32, tiling 2, base_tex_size 64. FULL (N = 64): (X mod 32, Y mod 32). Below
-  // full with k = 32 / N: (X, Y) if Y < k, else (X, Y - k).
+  // ImgTex::CopyCSI, ImgTex::TileCSI (docs/terrain-texture.md "The merge"): w = h = 32, tiling 2,
+  // base_tex_size 64. FULL (N = 64): (X mod 32, Y mod 32). Below full with k = 32 / N: (X, Y) if Y
+  // < k, else (X, Y - k).
   for (int detail : {0, 2, 3}) {
     auto images = std::make_shared<MemoryTerrainImages>();
     ASSERT_TRUE(images->add_colour(gradient(kTex + 1, 32)).ok());
@@ -216,8 +226,9 @@ TEST(Merge, BaseTileCopySemantics) {
 }
 
 TEST(Merge, DecimateModePointSamplesFromTheStartCorner) {
-  // §2.10 decimate mode: N = 8 (HALF of 16) over a 16 x 16 alpha map: down = 2, alpha byte
-  // alpha[start + X*2*dx + Y*2*dy], colour = S(X, Y) (the top-left crop, no wrap).
+  // TexMerge::Merge, ImgTex::MergeTexture (docs/terrain-texture.md "The merge") decimate mode: N =
+  // 8 (HALF of 16) over a 16 x 16 alpha map: down = 2, alpha byte alpha[start + X*2*dx + Y*2*dy],
+  // colour = S(X, Y) (the top-left crop, no wrap).
   auto images = std::make_shared<MemoryTerrainImages>();
   ASSERT_TRUE(images->add_colour(solid(kTex + 1, 8, {1, 2, 3})).ok());  // tiling 2 x 8 = 16
   ASSERT_TRUE(images->add_colour(gradient(kTex + 8, 16)).ok());
@@ -240,9 +251,9 @@ TEST(Merge, DecimateModePointSamplesFromTheStartCorner) {
 }
 
 TEST(Merge, LayerOrderAndRoads) {
-  // §6.3's corners (side overlay, then one road layer rcode 9 at r = 0): road over dirt over
-  // grass. Side map a = 0 (all dirt), road map a = 128 everywhere: each byte
-  // floor((128 dirt + 128 road) / 256).
+  // The corners of the west-road example (docs/terrain-texture.md "Worked examples"; side overlay,
+  // then one road layer rcode 9 at r = 0): road over dirt over grass. Side map a = 0 (all dirt),
+  // road map a = 128 everywhere: each byte floor((128 dirt + 128 road) / 256).
   auto images = std::make_shared<MemoryTerrainImages>();
   ASSERT_TRUE(images->add_colour(solid(kTex + 1, 8, {46, 106, 75})).ok());
   ASSERT_TRUE(images->add_colour(solid(kTex + 8, 8, {60, 90, 125})).ok());
@@ -283,8 +294,9 @@ TEST(Merge, XByteIsNeverTouchedByTheMerge) {
 }
 
 TEST(Merge, ScratchPersistsAndAFailedBaseLeavesGreen) {
-  // §2.8 step 5 and §2.9: a base that cannot be loaded fills the composite 0x0000FF00 and fails;
-  // texels a later build does not write keep it (the scratch is never cleared).
+  // TexMerge::FillTempTexBuffer, ImgTex::CopyCSI, ImgTex::TileCSI (docs/terrain-texture.md "The
+  // merge"): a base that cannot be loaded fills the composite 0x0000FF00 and fails; texels a later
+  // build does not write keep it (the scratch is never cleared).
   TexMerge m = small_merge(16);
   m.terrain_desc[3].tex.tex_tiling = 0;  // LushGrass: a base that writes nothing
   auto images = std::make_shared<MemoryTerrainImages>();
@@ -366,8 +378,9 @@ TEST(Merge, WrongSizesAreErrorsNamingTheId) {
 }
 
 TEST(Merge, LodCellUsesTheLiteralWalksOrTheSwitch) {
-  // §4.5: an LOD pcode (size 4) at FULL: N = base_tex_size / 4. With 32 x 32 sources and
-  // base_tex_size 64, N = 16: the base is the top-left crop pushed down k = 2 rows.
+  // docs/terrain-texture.md "Reduced detail and LOD": an LOD pcode (size 4) at FULL: N =
+  // base_tex_size / 4. With 32 x 32 sources and base_tex_size 64, N = 16: the base is the top-left
+  // crop pushed down k = 2 rows.
   auto images = std::make_shared<MemoryTerrainImages>();
   ASSERT_TRUE(images->add_colour(gradient(kTex + 1, 32)).ok());
   auto t = merge_cell_texture(small_merge(64), images, 0x40008421u);

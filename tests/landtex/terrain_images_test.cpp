@@ -1,5 +1,5 @@
 // DatTerrainImages: SurfaceTexture -> level (ImgTex::GetSurfaceDID) -> RenderSurface texels as
-// stored (retail-terrain-texture §1.10), from records built with the assets encoders.
+// stored (docs/terrain-texture.md "Source images"), from records built with the assets encoders.
 #include <gtest/gtest.h>
 
 #include <map>

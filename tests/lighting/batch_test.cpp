@@ -216,7 +216,8 @@ TEST_F(BatchPerTarget, EveryTailLengthAndOffset) {
   });
 }
 
-// The 81-vertex landblock (9×9, spec §4.9), many random frames.
+// The 81-vertex landblock (9×9, CLandBlockStruct::calc_lighting, docs/lighting.md
+// "retail-terrain"), many random frames.
 TEST_F(BatchPerTarget, Landblocks) {
   Rng rng(2);
   Buffers b;

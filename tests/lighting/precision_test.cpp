@@ -1,8 +1,9 @@
-// How far the float reference (light_vertex, the definition the GPU matches) is from retail's
-// x87 evaluation (spec §0.1: every expression in double, rounded to float only at stores), for
-// the retail-terrain model. The x87 reference below follows spec §4.9 steps 3–4 to the letter.
-// The bounds asserted are the ones measured (docs/lighting.md "Float versus x87 double");
-// a change of operation order or rounding points that made the float path worse fails here.
+// How far the float reference (light_vertex, the definition the GPU matches) is from retail's x87
+// evaluation (docs/lighting.md "Float versus x87 double": every expression in double, rounded to
+// float only at stores), for the retail-terrain model. The x87 reference below follows
+// CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain") to the letter. The bounds
+// asserted are the ones measured (docs/lighting.md "Float versus x87 double"); a change of
+// operation order or rounding points that made the float path worse fails here.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -53,7 +54,8 @@ int x87_byte(float c) {
   return static_cast<int>(std::trunc(static_cast<double>(c) * 255.0));
 }
 
-// Retail's vertex normal (spec §4.9 step 2): float((1/len)·component), len in double.
+// Retail's vertex normal (CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain"):
+// float((1/len)·component), len in double.
 Vec3 retail_normal(double x, double y, double z) {
   const double len = std::sqrt(x * x + y * y + z * z);
   const double inv = 1.0 / len;

@@ -1,9 +1,13 @@
-// Presets and make_frame_lighting, pinned with numbers worked out independently in python from
-// the spec (spec retail-behaviour §2.5, §3.4, §3.7, §4.9, §5.3, §5.4, §10). Float32 rounding in
-// python: f32(x) = struct.unpack('<f', struct.pack('<f', x))[0]; each float operation is the
-// double operation rounded with f32 (exact: double has >= 2·24 + 2 bits). f255 = f32(1/255);
-// b2f(b) = f32(b·f255); light_vertex order: d = max(f32(x·sx) + f32(f32(y·sy) + f32(z·sz)),
-// floor), c = f32(f32(sun_rgb·d) + ambient). Bytes: floor(c·255) of the exact product.
+// Presets and make_frame_lighting, pinned with numbers worked out independently in python from the
+// documented behaviour (SkyDesc::GetLighting, LScape::set_landscape_lighting,
+// CellManager::ChangePosition, CLandBlockStruct::calc_lighting,
+// PrimD3DRender::UpdateLightsInternal, SmartBox::SetWorldAmbientLight, docs/sky.md "Day groups,
+// brackets, lerps", "SkyClock"; docs/lighting.md "retail-terrain", "retail-object", "How the older
+// formulas differ from retail"; docs/interior.md "Ambient: SetWorldAmbientLight and the red-only
+// switch"). Float32 rounding in python: f32(x) = struct.unpack('<f', struct.pack('<f', x))[0]; each
+// float operation is the double operation rounded with f32 (exact: double has >= 2·24 + 2 bits).
+// f255 = f32(1/255); b2f(b) = f32(b·f255); light_vertex order: d = max(f32(x·sx) + f32(f32(y·sy) +
+// f32(z·sz)), floor), c = f32(f32(sun_rgb·d) + ambient). Bytes: floor(c·255) of the exact product.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -24,9 +28,10 @@ std::uint32_t bits_of(float f) {
 
 #define EXPECT_BITS(value, expected_bits) EXPECT_EQ(bits_of(value), expected_bits##u) << (value)
 
-// Dereth DayGroup 0 "Sunny", keyframe begin 0.61 (ac-formats §8.2): dir_bright 0.80, dir colour
-// 250,215,151, amb_bright 0.35, amb colour 230,230,255, heading 90°, pitch 90°. With the ratio
-// 0 (at the key) spec §2.5 step 6 gives, in python:
+// Dereth DayGroup 0 "Sunny", keyframe begin 0.61 (docs/sky.md "The builtin region"): dir_bright
+// 0.80, dir colour 250,215,151, amb_bright 0.35, amb colour 230,230,255, heading 90°, pitch 90°.
+// With the ratio 0 (at the key) SkyDesc::GetLighting (docs/sky.md "Day groups, brackets, lerps")
+// gives, in python:
 //   p = f32(90·0.0174532925199433); h = 90·0.0174532925199433
 //   S = (f32(sin h·0.8f·cos p), f32(cos h·0.8f·cos p), f32(0.8f·sin p))
 //     = (0xb31630f2 ≈ -3.50e-8, 0x19817b7e ≈ 1.34e-23, 0x3f4ccccd = 0.8f)
@@ -60,9 +65,10 @@ TEST(LightingModel, NamesRoundTrip) {
   EXPECT_FALSE(kObject.enclosed_cell);
 }
 
-// Retail terrain (spec §4.9): S as is, sun_rgb = b2f(C), ambient = L·A/255, no floor, clamp 1.
-// python: sun_rgb = (0.98039222, 0.84313732, 0.59215689); ambient = (f32(0.35f·(230·f255)),
-// f32(b2f(230)·0.35f), f32(b2f(255)·0.35f)) = (0.31568629, 0.31568629, 0.34999999).
+// Retail terrain (CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain"): S as is,
+// sun_rgb = b2f(C), ambient = L·A/255, no floor, clamp 1. python: sun_rgb = (0.98039222,
+// 0.84313732, 0.59215689); ambient = (f32(0.35f·(230·f255)), f32(b2f(230)·0.35f),
+// f32(b2f(255)·0.35f)) = (0.31568629, 0.31568629, 0.34999999).
 TEST(RetailTerrain, SunnyNoonFrameConstants) {
   const FrameLighting f = make_frame_lighting(sunny_noon(), kTerrain);
   EXPECT_EQ(f.sun, sunny_noon().sun);
@@ -99,7 +105,8 @@ TEST(RetailTerrain, SunnyNoonTiltedVertex) {
   EXPECT_EQ(to_rgba8(c), (Rgba8{240, 218, 185, 255}));
 }
 
-// Facing away (N·S = -0.64 < 0 → 0, no 0.08 floor, spec §10): ambient only, L·A/255 =
+// Facing away (N·S = -0.64 < 0 → 0, no 0.08 floor, CLandBlockStruct::calc_lighting,
+// docs/lighting.md "How the older formulas differ from retail"): ambient only, L·A/255 =
 // (0.31568629, 0.31568629, 0.35) → bytes (80, 80, 89).
 TEST(RetailTerrain, BackFacingGetsAmbientOnly) {
   const FrameLighting f = make_frame_lighting(sunny_noon(), kTerrain);
@@ -110,7 +117,10 @@ TEST(RetailTerrain, BackFacingGetsAmbientOnly) {
   EXPECT_EQ(to_rgba8(c), (Rgba8{80, 80, 89, 255}));
 }
 
-// Retail object (spec §3.4 item 4, §5.3, §5.4), outdoors under the same noon state:
+// Retail object (LScape::set_landscape_lighting, PrimD3DRender::UpdateLightsInternal,
+// SmartBox::SetWorldAmbientLight, docs/sky.md "SkyClock"; docs/lighting.md "retail-object";
+// docs/interior.md "Ambient: SetWorldAmbientLight and the red-only switch"), outdoors under the
+// same noon state:
 //   I = f32(sqrt(Sz²+Sy²+Sx²)·0.2 + 0.35f) = 0.51 (0x3f028f5c)
 //   red-only: (f32(b2f(230)·I), b2f(230), b2f(255)) = (0.46000004, 0.90196085, 1.0)
 //             → q (round half up) = (117, 230, 255)
@@ -146,9 +156,10 @@ TEST(RetailObject, AllChannelSwitch) {
   EXPECT_EQ(to_rgba8(t), (Rgba8{255, 254, 226, 255}));
 }
 
-// Enclosed cell (spec §3.7): SetWorldAmbientLight(0.2f, 0xFFFFFFFF) whatever the state.
-// red: q(f32(1.0·0.2f)) = trunc(0.2f·255 + 0.5) = trunc(51.0000008 + 0.5) = 51; green and blue
-// stay 1.0 under the red-only rule → 255. With the switch: (51, 51, 51).
+// Enclosed cell (CellManager::ChangePosition, docs/sky.md "SkyClock"): SetWorldAmbientLight(0.2f,
+// 0xFFFFFFFF) whatever the state. red: q(f32(1.0·0.2f)) = trunc(0.2f·255 + 0.5) = trunc(51.0000008
+// + 0.5) = 51; green and blue stay 1.0 under the red-only rule → 255. With the switch: (51, 51,
+// 51).
 TEST(RetailObject, EnclosedCellWhiteAmbient) {
   LightingModel m = kObject;
   m.enclosed_cell = true;
@@ -163,12 +174,12 @@ TEST(RetailObject, EnclosedCellWhiteAmbient) {
   EXPECT_EQ(to_rgba8(light_vertex(f, Vec3{0.0f, 0.0f, -1.0f})), (Rgba8{51, 51, 51, 255}));
 }
 
-// q(v) (spec §5.3 item 1.2): 255 if v >= 1, trunc(v·255 + 0.5) if 0 < v < 1, else 0. With a
-// white ambient colour and a sun of no length, I = f32(0·0.2 + L) = L and the red ambient is
-// q(L): q(0.5) = trunc(127.5 + 0.5) = 128 (truncation would give 127); q(prev(0.5)) = 127;
-// q(0.1f) = trunc(25.50000038 + 0.5) = 26 (truncation 25); q(0.9999f) = trunc(254.97 + 0.5) = 255;
-// q(1) = q(1.5) = 255; q(0) = q(-0.1) = 0. And L = 0.3f with |S| = 1: I = f32(0.2 + 0.30000001)
-// = 0.5 → 128.
+// q(v) (PrimD3DRender::UpdateLightsInternal, docs/lighting.md "retail-object"): 255 if v >= 1,
+// trunc(v·255 + 0.5) if 0 < v < 1, else 0. With a white ambient colour and a sun of no length, I =
+// f32(0·0.2 + L) = L and the red ambient is q(L): q(0.5) = trunc(127.5 + 0.5) = 128 (truncation
+// would give 127); q(prev(0.5)) = 127; q(0.1f) = trunc(25.50000038 + 0.5) = 26 (truncation 25);
+// q(0.9999f) = trunc(254.97 + 0.5) = 255; q(1) = q(1.5) = 255; q(0) = q(-0.1) = 0. And L = 0.3f
+// with |S| = 1: I = f32(0.2 + 0.30000001) = 0.5 → 128.
 TEST(RetailObject, AmbientQuantisationRoundsHalfUp) {
   auto red_byte = [](float level, Vec3 sun) {
     LightingState s;
@@ -190,7 +201,8 @@ TEST(RetailObject, AmbientQuantisationRoundsHalfUp) {
   EXPECT_EQ(red_byte(0.3f, Vec3{0.0f, 0.0f, 1.0f}), 128);
 }
 
-// A sun shorter than F_EPSILON on every axis builds no D3D sun (spec §5.3 item 3): no diffuse.
+// A sun shorter than F_EPSILON on every axis builds no D3D sun
+// (PrimD3DRender::UpdateLightsInternal, docs/lighting.md "retail-object"): no diffuse.
 TEST(RetailObject, NoSunBelowEpsilon) {
   LightingState s = sunny_noon();
   s.sun = Vec3{0.0001f, -0.0001f, 0.00019f};

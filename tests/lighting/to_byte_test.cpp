@@ -1,6 +1,7 @@
-// to_byte / to_rgba8: retail's truncating float → byte (spec §4.10 item 3, §0.1 item 5),
-// computed in float (docs/lighting.md "Bytes"). The reference is the x87 evaluation
-// trunc(double(c)·255.0), exact since c has 24 significant bits and 255 has 8.
+// to_byte / to_rgba8: retail's truncating float → byte (ACRender::landPolyDraw, docs/lighting.md
+// "retail-terrain", "Float versus x87 double"), computed in float (docs/lighting.md "Bytes"). The
+// reference is the x87 evaluation trunc(double(c)·255.0), exact since c has 24 significant bits and
+// 255 has 8.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -19,7 +20,8 @@ int reference_byte(float c) {
 }
 
 TEST(ToByte, WorkedValues) {
-  // spec §4.10 item 3: 1.0 → 255, 0.999 → 254 (truncation, 254.745).
+  // ACRender::landPolyDraw (docs/lighting.md "retail-terrain"): 1.0 → 255, 0.999 → 254 (truncation,
+  // 254.745).
   EXPECT_EQ(to_byte(1.0f), 255);
   EXPECT_EQ(to_byte(0.999f), 254);
   EXPECT_EQ(to_byte(0.0f), 0);
@@ -30,7 +32,8 @@ TEST(ToByte, WorkedValues) {
   EXPECT_EQ(to_byte(std::numeric_limits<float>::infinity()), 255);
   EXPECT_EQ(to_byte(-std::numeric_limits<float>::infinity()), 0);
   EXPECT_EQ(to_byte(std::numeric_limits<float>::quiet_NaN()), 0);
-  // b2f(c) → byte is lossless for every byte (spec §0.2).
+  // b2f(c) → byte is lossless for every byte (RGBColor::SetColor32, docs/sky.md "Pre-multiplied
+  // colours").
   for (int b = 0; b < 256; ++b) EXPECT_EQ(to_byte(static_cast<float>(b) * kByteToFloat), b) << b;
   EXPECT_EQ(to_rgba8(Rgb{1.0f, 0.5f, 0.0f}), (Rgba8{255, 127, 0, 255}));
 }

@@ -29,7 +29,7 @@ TEST(Landblock, DecodesSpecLayout) {
   EXPECT_EQ(b->block_x(), 0xA9);
   EXPECT_EQ(b->block_y(), 0xB4);
   EXPECT_EQ(b->has_objects, 1u);
-  // vertex (x=2, y=5): i = 9*2 + 5 = 23 (ac-formats §4.2)
+  // vertex (x=2, y=5): i = 9*2 + 5 = 23 (CLandBlockStruct::UnPack, docs/dat.md "Records")
   int i = Landblock::index(2, 5);
   EXPECT_EQ(i, 23);
   EXPECT_EQ(b->road(i), 23 % 4);

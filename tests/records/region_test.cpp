@@ -10,10 +10,10 @@ namespace {
 
 using test::LeBytes;
 
-// A small region record built field by field from the table in ac-formats §3:
-// header, LandDefs (8 scalars + 256 floats), GameTime (2 hours, 1 week day, 1 season),
-// parts_mask 0x10 | 0x200, SkyDesc with one day group (2 objects, 2 keyframes, 1 replace),
-// a TerrainDesc (retail-terrain-texture §1.2-§1.6: one terrain type, a TexMerge with one map of
+// A small region record built field by field from the table in CRegionDesc::UnPack (docs/dat.md
+// "Records"): header, LandDefs (8 scalars + 256 floats), GameTime (2 hours, 1 week day, 1 season),
+// parts_mask 0x10 | 0x200, SkyDesc with one day group (2 objects, 2 keyframes, 1 replace), a
+// TerrainDesc (docs/terrain-texture.md "Region parts": one terrain type, a TexMerge with one map of
 // each kind and one descriptor) and an 8-byte tail.
 struct Built {
   std::vector<std::uint8_t> bytes;
@@ -111,7 +111,8 @@ TEST(RegionDecode, HandBuiltRecordFields) {
   EXPECT_EQ(g.sky_objects[1].tex_velocity_y, 0.5f);
   EXPECT_EQ(g.sky_objects[1].properties, 1u);
   ASSERT_EQ(g.sky_times.size(), 2u);
-  // On-disk order (ac-formats §3.8): min/max fog come before the fog colour and flag.
+  // On-disk order (SkyTimeOfDay::UnPack, docs/dat.md "Records"): min/max fog come before the fog
+  // colour and flag.
   EXPECT_EQ(g.sky_times[0].dir_heading, 90.0f);
   EXPECT_EQ(g.sky_times[0].dir_color, 0xFFDCDCDCu);
   EXPECT_EQ(g.sky_times[0].amb_bright, 0.4f);
@@ -197,7 +198,8 @@ TEST(RegionDecode, NoSkyBitReadsTerrainRightAfterTheMask) {
 }
 
 TEST(RegionDecode, SoundAndSceneComeBeforeTerrain) {
-  // ac-formats §3.11: SoundDesc (mask 0x01) then SceneDesc (0x02), then TerrainDesc.
+  // CSoundDesc::UnPack, CSceneType::unpack (docs/terrain-texture.md "Region parts"): SoundDesc
+  // (mask 0x01) then SceneDesc (0x02), then TerrainDesc.
   Built b = build_record();
   const std::size_t mask_at = mask_offset(b);
   b.bytes[mask_at] = 0x13;
@@ -282,7 +284,7 @@ TEST(RegionDecode, StringLongerThanRecordIsRejected) {
 }
 
 TEST(RegionDecode, LongStringEscapeIsRead) {
-  // u16 0xFFFF then a u32 length (ac-formats §2): 2 + 4 + 6 = 12 bytes, already aligned.
+  // u16 0xFFFF then a u32 length (docs/dat.md "Records"): 2 + 4 + 6 = 12 bytes, already aligned.
   LeBytes w;
   w.u32(0x13000000).u32(1).u32(3).u16(0xFFFF).u32(6);
   for (char c : std::string("Dereth")) w.u8(static_cast<std::uint8_t>(c));

@@ -1,4 +1,4 @@
-// TerrainDesc / LandSurf / TexMerge / TerrainTex (retail-terrain-texture §1.2-§1.6, §1.8), built
+// TerrainDesc / LandSurf / TexMerge / TerrainTex (docs/terrain-texture.md "Region parts"), built
 // byte by byte from the tables, independently of the library's writer.
 #include "aclight/terrain_desc.hpp"
 
@@ -12,8 +12,9 @@ namespace {
 
 using test::LeBytes;
 
-// Dereth's TexMerge shape (§1.8): 4 corner maps (tcode 8), 1 side map (tcode 9), 3 road maps
-// (rcode 9, 10, 8), 33 descriptors for types 0..32 with tiling 2; two terrain types.
+// Dereth's TexMerge shape (docs/terrain-texture.md "Region parts"): 4 corner maps (tcode 8), 1 side
+// map (tcode 9), 3 road maps (rcode 9, 10, 8), 33 descriptors for types 0..32 with tiling 2; two
+// terrain types.
 struct Built {
   std::vector<std::uint8_t> bytes;
   std::size_t tex_merge_offset = 0;

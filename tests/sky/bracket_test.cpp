@@ -1,5 +1,5 @@
-// Bracket: DayGroup::GetTimeOfDay (spec retail-behaviour §2.4, ac-formats §5.4). Ratios computed
-// with python3: r = float((t − before.begin)/(after.begin − before.begin)) in double from float
+// Bracket: DayGroup::GetTimeOfDay (docs/sky.md "Day groups, brackets, lerps"). Ratios computed with
+// python3: r = float((t − before.begin)/(after.begin − before.begin)) in double from float
 // operands, or float((t − last.begin)/(1.0 − last.begin)) from the last key.
 #include <gtest/gtest.h>
 

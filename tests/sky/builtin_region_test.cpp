@@ -1,5 +1,6 @@
-// BuiltinRegion: the embedded data/builtin_region.json against the spec tables typed into
-// fixtures.hpp (ac-formats §3.3 calendar, §8.2 Sunny keyframes, §8.4 sky objects).
+// BuiltinRegion: the embedded data/builtin_region.json against the documented tables typed into
+// fixtures.hpp (GameTime::UnPack, docs/dat.md "Records" calendar, docs/sky.md "The builtin region"
+// Sunny keyframes, sky objects).
 #include <gtest/gtest.h>
 
 #include "aclight/load_region.hpp"
@@ -24,8 +25,8 @@ TEST(BuiltinRegion, GroupZeroIsSunny) {
 }
 
 TEST(BuiltinRegion, DerethsTwentyDayGroups) {
-  // Issue 11 / ac-formats §8.1: Dereth's order and names, chance 5.0 each, Dereth's keyframe
-  // counts; the end-of-retail tick sizes.
+  // Issue 11 / docs/sky.md "The builtin region": Dereth's order and names, chance 5.0 each,
+  // Dereth's keyframe counts; the end-of-retail tick sizes.
   const Region& r = builtin_region();
   ASSERT_TRUE(r.sky);
   EXPECT_EQ(r.sky->tick_size, 0.8);
@@ -52,8 +53,9 @@ TEST(BuiltinRegion, DerethsTwentyDayGroups) {
 }
 
 TEST(BuiltinRegion, DayGroupOfAnyDayIsDereths) {
-  // `aclight time builtin` gives the real group: day 0 of year 10 is x = 0xD8CDAD72 (spec §2.3
-  // test vector), (x·20) >> 32 = 16, "Rainy".
+  // `aclight time builtin` gives the real group: day 0 of year 10 is x = 0xD8CDAD72
+  // (SkyDesc::CalcPresentDayGroup, docs/sky.md "Day groups, brackets, lerps" test vector), (x·20)
+  // >> 32 = 16, "Rainy".
   Moment m;
   m.t = 0.5f;
   const auto s = snapshot_at(builtin_region(), m);

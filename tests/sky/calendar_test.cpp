@@ -1,7 +1,8 @@
-// Calendar (spec retail-behaviour §1.4–§1.8, ac-formats §3.3, §5.2). Expected values were
-// computed by hand or with python3 (doubles, float rounding via struct.pack('<f')) from the spec
-// formulas, with the Dereth calendar: year_length = 7620·360 = 2743200, zero_time 3600,
-// zero_year 10.
+// Calendar (GameTime::UseTime, GameTime::CalcDayBegin, GameTime::CalcTimeOfDay, current_week_day,
+// GameTime::GetDateTimeString, GameTime::UnPack, docs/sky.md "Calendar: stateless and stateful";
+// docs/dat.md "Records"). Expected values were computed by hand or with python3 (doubles, float
+// rounding via struct.pack('<f')) from the documented formulas, with the Dereth calendar:
+// year_length = 7620·360 = 2743200, zero_time 3600, zero_year 10.
 #include "aclight/calendar.hpp"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,8 @@ TEST(Calendar, TimeZeroIsMorntideAndHalfOfDayZeroYear10) {
   EXPECT_EQ(c.year, 10);
   EXPECT_EQ(c.day, 0);
   EXPECT_EQ(c.season, 0);
-  EXPECT_EQ(c.week_day, 0);  // spec §1.7: never computed
+  // current_week_day (docs/sky.md "Calendar: stateless and stateful"): never computed
+  EXPECT_EQ(c.week_day, 0);
   EXPECT_EQ(c.hour, 7);
   EXPECT_EQ(cal.hour_name(c.hour), "Morntide-and-Half");
   EXPECT_EQ(bits(c.t), 0x3EF1E3C8u);
@@ -62,7 +64,8 @@ TEST(Calendar, NegativeTimeFallsInThePreviousYear) {
   EXPECT_EQ(bits(c.t), 0x3F728FCAu);
   EXPECT_DOUBLE_EQ(c.time_of_day_begin, -11220.0);
   // The stateful clock starts with time_of_next_event = 0, so a negative first time does not run
-  // CalcTimeOfDay: the hour stays at the constructor's 0 (spec §1.3, §1.4 item 4).
+  // CalcTimeOfDay: the hour stays at the constructor's 0 (GameTime::GameTime, GameTime::UseTime,
+  // docs/sky.md "Calendar: stateless and stateful").
   CalendarClock clock{Calendar(dereth_game_time())};
   EXPECT_EQ(clock.use_time(-4000.0).hour, 0);
   EXPECT_EQ(clock.state().day, 359);
@@ -115,8 +118,8 @@ TEST(Calendar, SeasonBoundaryIsTheStartDate) {
 }
 
 TEST(Calendar, PresentTimeOfDayCanBeExactlyOne) {
-  // Spec §1.4 item 5. time = 225000 − 1e-5: day 29 (begin 217380), unrounded
-  // f = 0.9999999986876655 < 1 (no rollover), float(f) = 1.0f exactly.
+  // GameTime::UseTime (docs/sky.md "Calendar: stateless and stateful"): time = 225000 − 1e-5: day
+  // 29 (begin 217380), unrounded f = 0.9999999986876655 < 1 (no rollover), float(f) = 1.0f exactly.
   const CalendarTime c = Calendar(dereth_game_time()).at(224999.99999);
   EXPECT_EQ(c.day, 29);
   EXPECT_LT(c.day_fraction, 1.0);
@@ -141,8 +144,9 @@ TEST(Calendar, StatefulClockRollsOverAtTheNextEvent) {
 }
 
 TEST(Calendar, StatefulClockGoingBackwardsKeepsTheDayAndGoesNegative) {
-  // Spec §1.4 item 6: nothing recomputes the day begin until f >= 1, so going back 200 s from
-  // day 30 gives f = −100/7620 → float 0xBC57035C, still day 30 (next event 225476.25 not due).
+  // GameTime::UseTime (docs/sky.md "Calendar: stateless and stateful"): nothing recomputes the day
+  // begin until f >= 1, so going back 200 s from day 30 gives f = −100/7620 → float 0xBC57035C,
+  // still day 30 (next event 225476.25 not due).
   CalendarClock clock{Calendar(dereth_game_time())};
   (void)clock.use_time(225100.0);
   const CalendarTime c = clock.use_time(224900.0);

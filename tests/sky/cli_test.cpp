@@ -1,6 +1,7 @@
 // SkyCli: the `time`, `sky`, `light` and `curves` subcommands run as a user would, their JSON
-// checked against values derived from the spec with python3 (see the other suites for the
-// derivations; the terrain colour follows retail-behaviour §4.9 step by step).
+// checked against values derived from the documented behaviour with python3 (see the other suites
+// for the derivations; the terrain colour follows CLandBlockStruct::calc_lighting (docs/lighting.md
+// "retail-terrain") step by step).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -75,8 +76,9 @@ TEST_F(SkyCli, SkyJsonIsTheNoonOfSunny) {
 }
 
 TEST_F(SkyCli, TimeJson) {
-  // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has Dereth's 20
-  // groups: x = hash(100, 360, 15) = 0x8200928A (python3, spec §2.3), (x·20) >> 32 = 10, "Clear".
+  // 14478210 s: year 15, day 100, season 3, hour 8 Midsong, t 0.5; builtin has Dereth's 20 groups:
+  // x = hash(100, 360, 15) = 0x8200928A (python3, SkyDesc::CalcPresentDayGroup, docs/sky.md "Day
+  // groups, brackets, lerps"), (x·20) >> 32 = 10, "Clear".
   const CliRun r = run("time builtin --time 14478210 --json");
   ASSERT_EQ(r.code, 0);
   const auto j = nlohmann::json::parse(r.out);

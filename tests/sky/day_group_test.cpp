@@ -1,4 +1,4 @@
-// DayGroup: SkyDesc::CalcPresentDayGroup (spec retail-behaviour §2.3, ac-formats §5.3).
+// DayGroup: SkyDesc::CalcPresentDayGroup (docs/sky.md "Day groups, brackets, lerps").
 // x = (1782775218·(d + P·Y) − 1967253934) mod 2³², g = (x·n) >> 32.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@ namespace aclight {
 namespace {
 
 TEST(DayGroup, SpecTestVectors) {
-  // Spec §2.3 item 7: (d, P, Y, n) → x, g.
+  // SkyDesc::CalcPresentDayGroup (docs/sky.md "Day groups, brackets, lerps"): (d, P, Y, n) → x, g.
   EXPECT_EQ(day_group_hash(0, 360, 0), 0x8ABE1652u);
   EXPECT_EQ(present_day_group(0, 360, 0, 4), 2);
   EXPECT_EQ(day_group_hash(0, 360, 10), 0xD8CDAD72u);

@@ -1,6 +1,7 @@
-// Regions built in code for the sky tests: the Dereth calendar (ac-formats §3.3) and the "Sunny"
-// day group of ac-formats §8.2 (headings/pitches of §8.3, night pitch 0.9, world_fog 1, alpha
-// 0xFF), typed in from the spec tables, independently of data/builtin_region.json.
+// Regions built in code for the sky tests: the Dereth calendar (GameTime::UnPack, docs/dat.md
+// "Records") and the "Sunny" day group of docs/sky.md "The builtin region" (its headings and
+// pitches, night pitch 0.9, world_fog 1, alpha 0xFF), typed in from the documented tables,
+// independently of data/builtin_region.json.
 #pragma once
 
 #include <cstdint>
@@ -68,7 +69,7 @@ inline SkyObject sky_object(std::uint32_t gfx, float begin, float end, float a0,
   return o;
 }
 
-// ac-formats §8.2 table, row by row.
+// docs/sky.md "The builtin region", row by row.
 inline DayGroup sunny_group() {
   DayGroup g;
   g.chance_of_occur = 5.0f;
@@ -98,7 +99,7 @@ inline DayGroup sunny_group() {
       key(0.999f, 0.25f, rgb(220, 220, 220), 0.40f, rgb(200, 100, 255), rgb(23, 23, 35), 0, 400,
           270, np),
   };
-  // ac-formats §8.4, in the order data/builtin_region.json uses.
+  // docs/sky.md "The builtin region", in the order data/builtin_region.json uses.
   g.sky_objects = {
       sky_object(0x01001348, 0.16f, 0.94f, -23, 203),
       sky_object(0x01001F67, 0.04f, 0.21f, -20, 190),

@@ -1,5 +1,6 @@
-// Fog: SkyDesc::GetWorldFog (spec retail-behaviour §2.6). Values from python3 with the §2.5
-// lerp formulas on the Sunny keys of ac-formats §8.2.
+// Fog: SkyDesc::GetWorldFog (docs/gpu.md "Fog"). Values from python3 with the SkyDesc::GetLighting
+// (docs/sky.md "Day groups, brackets, lerps") lerp formulas on the Sunny keys of docs/sky.md "The
+// builtin region".
 #include <gtest/gtest.h>
 
 #include "aclight/sky.hpp"

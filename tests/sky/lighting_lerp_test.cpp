@@ -1,8 +1,8 @@
-// LightingLerp: SkyDesc::GetLighting (spec retail-behaviour §2.5, ac-formats §5.4, §6.1).
-// Expected values computed with python3 from the spec formulas: r from the bracket (float);
-// ambient = float((A − B)·r + B); bytes low8(trunc((A − B)·r + B)); bright = B + (A − B)·r
-// (double); pitch = float(lerp·π/180) with π/180 = 0x3F91DF46A2529D39; heading = lerp·π/180
-// (double); S = (float(sin h·bright·cos p), float(cos h·bright·cos p), float(bright·sin p)).
+// LightingLerp: SkyDesc::GetLighting (docs/sky.md "Day groups, brackets, lerps"). Expected values
+// computed with python3 from the documented formulas: r from the bracket (float); ambient =
+// float((A − B)·r + B); bytes low8(trunc((A − B)·r + B)); bright = B + (A − B)·r (double); pitch =
+// float(lerp·π/180) with π/180 = 0x3F91DF46A2529D39; heading = lerp·π/180 (double); S = (float(sin
+// h·bright·cos p), float(cos h·bright·cos p), float(bright·sin p)).
 #include <gtest/gtest.h>
 
 #include "aclight/sky.hpp"

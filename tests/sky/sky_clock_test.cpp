@@ -1,8 +1,10 @@
-// SkyClock: the per-frame driver (spec retail-behaviour §3.1–§3.7). Suites ClockCadence,
-// Overrides, AlwaysDaylight and ObjectAmbient. Expected values from python3 simulations of the
-// spec steps (tick when now >= next_tick; light tick when now > next_light_tick, strict; fog on
-// every tick; override T += 0.04f after each blend), with the Dereth calendar (t = (now +
-// 3600)/7620 on day 0) and the Sunny keys of ac-formats §8.2.
+// SkyClock: the per-frame driver (LScape::LScape, SmartBox::UseTime, LScape::UseTime,
+// LScape::set_landscape_lighting, LScape::SetDay, CPlayerSystem::Handle_Admin__Environs,
+// CellManager::ChangePosition, docs/sky.md "SkyClock"). Suites ClockCadence, Overrides,
+// AlwaysDaylight and ObjectAmbient. Expected values from python3 simulations of the documented
+// steps (tick when now >= next_tick; light tick when now > next_light_tick, strict; fog on every
+// tick; override T += 0.04f after each blend), with the Dereth calendar (t = (now + 3600)/7620 on
+// day 0) and the Sunny keys of docs/sky.md "The builtin region".
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -19,7 +21,8 @@ using test::rgb;
 using test::sunny_group;
 
 TEST(ClockCadence, DefaultsBeforeARegionLoads) {
-  // Spec §3.1: ambient 0.4f, sun (1.2f, 0, 0.5f), colours 0; no region → advance does nothing.
+  // LScape::LScape (docs/sky.md "SkyClock"): ambient 0.4f, sun (1.2f, 0, 0.5f), colours 0; no
+  // region → advance does nothing.
   SkyClock clock;
   const SkyClock::Update up = clock.advance(100.0);
   EXPECT_FALSE(up.relit);
@@ -115,10 +118,10 @@ TEST(ClockCadence, LandscapeUnloadedStopsUpdates) {
 }
 
 TEST(ClockCadence, TimeZeroDeltaBackwardsMakesTNegative) {
-  // Spec §1.1 item 3, §1.4 item 6: day 30 began at 225000; moving game time back 200 s from
-  // 225100 re-runs CalcTimeOfDay (time_of_next_event = 0) but not CalcDayBegin, so the day stays
-  // 30 and t = float(−100/7620) = 0xBC57035C, which the next light tick uses (extrapolating
-  // before key 0).
+  // Timer::cur_time, GameTime::UseTime (docs/sky.md "Calendar: stateless and stateful"): day 30
+  // began at 225000; moving game time back 200 s from 225100 re-runs CalcTimeOfDay
+  // (time_of_next_event = 0) but not CalcDayBegin, so the day stays 30 and t = float(−100/7620) =
+  // 0xBC57035C, which the next light tick uses (extrapolating before key 0).
   SkyClock clock;
   ASSERT_TRUE(clock.set_region(region_with({sunny_group()})).ok());
   (void)clock.advance(225100.0);
@@ -202,7 +205,7 @@ TEST(Overrides, BlendAdvancesPerLightTickAndPerFogTick) {
 }
 
 TEST(Overrides, LevelBelowMinimumSurvives) {
-  // The 0.2 clamp comes before the override (spec §3.3 item 3.1.2).
+  // The 0.2 clamp comes before the override (LScape::UseTime, docs/sky.md "SkyClock").
   SkyClock clock;
   ASSERT_TRUE(clock.set_region(constant_region()).ok());
   EnvironsOverride o;
@@ -269,7 +272,8 @@ TEST(ObjectAmbient, OutdoorAndEnclosedCells) {
   EXPECT_EQ(bits(clock.snapshot().dir_bright), 0x3F448484u);
   EXPECT_EQ(bits(clock.snapshot().object_ambient_intensity), 0x3F00E74Eu);
   EXPECT_EQ(clock.snapshot().object_ambient_color, (Color8{230, 230, 255, 255}));
-  clock.change_cell(false);  // a dungeon or interior: 0.2f white (spec §3.7)
+  // a dungeon or interior: 0.2f white (CellManager::ChangePosition, docs/sky.md "SkyClock")
+  clock.change_cell(false);
   EXPECT_EQ(bits(clock.snapshot().object_ambient_intensity), 0x3E4CCCCDu);
   EXPECT_EQ(clock.snapshot().object_ambient_color.argb(), 0xFFFFFFFFu);
   clock.change_cell(true);

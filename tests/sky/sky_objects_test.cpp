@@ -1,4 +1,4 @@
-// SkyObjects: SkyDesc::GetSky (spec retail-behaviour §2.7). Rotations from python3:
+// SkyObjects: SkyDesc::GetSky (docs/gpu.md "Sky pass"). Rotations from python3:
 // float(((end − begin_angle)·(t − begin_time))/(end_time − begin_time) + begin_angle), in double.
 #include <gtest/gtest.h>
 

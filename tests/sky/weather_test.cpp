@@ -1,6 +1,7 @@
 // WeatherSystem-style: over a simulated year the day group changes exactly at the day rollover and
-// nowhere else (spec retail-behaviour §2.3 item 6, §1.4). Four groups; year 11 runs from
-// 2743200 − 3600 = 2739600 s; frames every 20 s land exactly on each day boundary (7620 = 381·20).
+// nowhere else (SkyDesc::CalcPresentDayGroup, GameTime::UseTime, docs/sky.md "Day groups, brackets,
+// lerps", "Calendar: stateless and stateful"). Four groups; year 11 runs from 2743200 − 3600 =
+// 2739600 s; frames every 20 s land exactly on each day boundary (7620 = 381·20).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,7 +1,7 @@
-// `aclight synth assets -o DIR` run as a user would, then `aclight ls` walked over both dats:
-// `show --json` on every record (the DESIGN.md show contract: "type", "id" and the keys of the
-// type), `extract --png` on every texture record and `extract -o` on every record, checked
-// against what the generator wrote (docs/assets.md "Synthetic assets").
+// `aclight synth assets -o DIR` run as a user would, then `aclight ls` walked over both dats: `show
+// --json` on every record (the show contract of docs/assets.md: "type", "id" and the keys of the
+// type), `extract --png` on every texture record and `extract -o` on every record, checked against
+// what the generator wrote (docs/assets.md "Synthetic assets").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -92,7 +92,7 @@ TEST_F(SynthAssetsCli, ShowPrintsEveryRecordWithTheContractKeys) {
       ASSERT_EQ(j["type"], asset_type_name(type)) << format_record_id(id);
       EXPECT_EQ(j.begin().key(), "type");
       EXPECT_EQ(j["id"], format_record_id(id));
-      // The keys DESIGN.md's table names, and their values against the decoded record.
+      // The keys docs/assets.md lists, and their values against the decoded record.
       switch (type) {
         case AssetType::kGfxObj: {
           const GfxObj g = *decode_gfxobj(bytes);

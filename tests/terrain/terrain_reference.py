@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Independent reference for the terrain tests (spec retail-behaviour §4.4–§4.9).
+"""Independent reference for the terrain tests (CLandBlockStruct::generate and calc_lighting,
+docs/terrain.md).
 
-Written from the spec's words, not from the C++ under test. Python floats are IEEE doubles, so
-x87-double evaluation is exact here; f32() is the rounding at each float storage point.
+Written from the documented behaviour, not from the C++ under test. Python floats are IEEE
+doubles, so x87-double evaluation is exact here; f32() is the rounding at each float storage point.
 Run: python3 tests/terrain/terrain_reference.py  (prints the numbers pasted into terrain_test.cpp)
      python3 tests/terrain/terrain_reference.py --check tests/terrain/terrain_test.cpp
      (the terrain_reference test: recomputes every number terrain_test.cpp pastes from here and
@@ -181,7 +182,7 @@ def check(path):
 if __name__ == '__main__':
     if len(sys.argv) == 3 and sys.argv[1] == '--check':
         sys.exit(check(sys.argv[2]))
-    print('split hash vectors (spec §4.6 item 7):')
+    print('split hash vectors (CLandBlockStruct::ConstructPolygons):')
     for g in [(0, 0), (1, 0), (0, 1), (1, 1), (1000, 1000), (1355, 1445)]:
         h = split_hash(*g); print(' ', g, '0x%08X' % h, h >> 31)
 

@@ -1,7 +1,8 @@
-// Terrain geometry (spec retail-behaviour §4.3–§4.9). Expected numbers come from the spec's test
-// vectors and from tests/terrain/terrain_reference.py, an independent Python evaluation written
-// from the spec (doubles as x87, struct-packed float32 at each storage point). Float bit patterns
-// are written next to the decimals so a one-ulp change fails.
+// Terrain geometry (CLandBlockStruct::generate, CLandBlockStruct::calc_lighting, docs/terrain.md).
+// Expected numbers come from the documented test vectors and from
+// tests/terrain/terrain_reference.py, an independent Python evaluation written from the documented
+// behaviour (doubles as x87, struct-packed float32 at each storage point). Float bit patterns are
+// written next to the decimals so a one-ulp change fails.
 #include "aclight/terrain.hpp"
 
 #include <gtest/gtest.h>
@@ -40,7 +41,8 @@ void expect_bits(Vec3 v, std::uint32_t x, std::uint32_t y, std::uint32_t z) {
 }
 
 TEST(SplitHashTests, SpecVectors) {
-  // spec §4.6 item 7 (also reproduced by terrain_reference.py).
+  // CLandBlockStruct::ConstructPolygons (docs/terrain.md) (also reproduced by
+  // terrain_reference.py).
   EXPECT_EQ(split_hash(0, 0), 0xAE6470DBu);
   EXPECT_EQ(split_hash(1, 0), 0x6C488D1Eu);
   EXPECT_EQ(split_hash(0, 1), 0x1A7F3662u);
@@ -186,8 +188,9 @@ TEST(TerrainTests, BlockEdgesSeeOnlyTheirOwnSide) {
 }
 
 TEST(TerrainTests, DegenerateSumFallsBackToUp) {
-  // §4.9 step 2.2: a zero accumulated normal (impossible from real triangles) gives +Z. Force it
-  // by handing compute_planes_and_normals a vertex no triangle touches.
+  // CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain"): a zero accumulated normal
+  // (impossible from real triangles) gives +Z. Force it by handing compute_planes_and_normals a
+  // vertex no triangle touches.
   const auto table = table_2i();
   TerrainBlock t = build_terrain_block(make_block(1, 1, [](int x, int) { return 3 * x; }), table);
   t.positions.push_back(Vec3{1.0f, 2.0f, 3.0f});
@@ -196,10 +199,10 @@ TEST(TerrainTests, DegenerateSumFallsBackToUp) {
 }
 
 TEST(TerrainTests, CoarseLodSampling) {
-  // §4.4: poly size 2 → 5×5 vertices, 48 apart, sampling height[2·(9x + y)]: vertex (1,2) is
-  // full-res (2,4), index 3·2 + 4 = 10 → z = 20. Block (0x12, 0x34) cell (0,0) at this LOD hashes
-  // gx = 0x90, gy = 0x1A0 (the fine-cell coordinates): cut 0 → (SW, SE, NW) = (0, 5, 1),
-  // (NE, NW, SE) = (6, 1, 5). The plane is still the tilted one.
+  // CLandBlockStruct::ConstructVertices (docs/terrain.md): poly size 2 → 5×5 vertices, 48 apart,
+  // sampling height[2·(9x + y)]: vertex (1,2) is full-res (2,4), index 3·2 + 4 = 10 → z = 20. Block
+  // (0x12, 0x34) cell (0,0) at this LOD hashes gx = 0x90, gy = 0x1A0 (the fine-cell coordinates):
+  // cut 0 → (SW, SE, NW) = (0, 5, 1), (NE, NW, SE) = (6, 1, 5). The plane is still the tilted one.
   const auto table = table_2i();
   Landblock b = make_block(0x12, 0x34, [](int x, int y) { return 3 * x + y; });
   const TerrainBlock t2 = build_terrain_block(b, table, 2);
@@ -229,13 +232,12 @@ TEST(TerrainTests, CoarseLodSampling) {
 }
 
 TEST(TerrainTests, TransAdjustNorth) {
-  // A 4×4 block north of the viewer (trans_dir N), by hand (§4.5):
-  // item 1, north edge y = 4 (full-res y = 8), odd x: z(1,4) = (z(0,4) + z(2,4))·0.5 and
-  // z(3,4) = (z(2,4) + z(4,4))·0.5. With full-res north heights h(0)=7, h(4)=8, h(8)=5 → H = 14,
-  // 16, 10: z(1,4) = 15, z(3,4) = 13.
-  // item 2, south edge y = 0 (samples 9k): H(k) = 2·h(k,0) with h = 0,20,30,10,0,5,50,5,0:
-  // odd 1 (p = 2): z = 60, 2H(1) - H(0) = 80, 2H(3) - H(4) = 40 → 40;
-  // odd 3 (p = 6): z = 100, 2H(5) - H(4) = 20, 2H(7) - H(8) = 20 → 20.
+  // A 4×4 block north of the viewer (trans_dir N), by hand (CLandBlockStruct::TransAdjust,
+  // docs/terrain.md): item 1, north edge y = 4 (full-res y = 8), odd x: z(1,4) = (z(0,4) +
+  // z(2,4))·0.5 and z(3,4) = (z(2,4) + z(4,4))·0.5. With full-res north heights h(0)=7, h(4)=8,
+  // h(8)=5 → H = 14, 16, 10: z(1,4) = 15, z(3,4) = 13. item 2, south edge y = 0 (samples 9k): H(k)
+  // = 2·h(k,0) with h = 0,20,30,10,0,5,50,5,0: odd 1 (p = 2): z = 60, 2H(1) - H(0) = 80, 2H(3) -
+  // H(4) = 40 → 40; odd 3 (p = 6): z = 100, 2H(5) - H(4) = 20, 2H(7) - H(8) = 20 → 20.
   const auto table = table_2i();
   Landblock b = make_block(5, 5, [](int x, int y) {
     static const int south[9] = {0, 20, 30, 10, 0, 5, 50, 5, 0};
@@ -259,7 +261,7 @@ TEST(TerrainTests, TransAdjustNorth) {
   EXPECT_EQ(c.positions[c.vertex_index(1, 0)].z, 60.0f);
   // z(0,1) = (z(0,0) + z(0,2))·0.5 = (0 + 2)/2 = 1 (h(0,4) = 1).
   EXPECT_EQ(c.positions[c.vertex_index(0, 1)].z, 1.0f);
-  // Poly size 1 and 8 never adjust (§4.3 item 3.4).
+  // Poly size 1 and 8 never adjust (CLandBlockStruct::generate, docs/terrain.md).
   const TerrainBlock f = build_terrain_block(b, table, 1, BlockDirection::kNorth);
   EXPECT_EQ(f.positions[f.vertex_index(2, 8)].z, 198.0f);
 }
@@ -283,7 +285,8 @@ TEST(TerrainTests, BlockOrient) {
 }
 
 TEST(TerrainTests, LandCellId) {
-  // §4.6 item 6: block 0xA9B4, cell (0,0) → 0xA9B40001; cell (3,5) → 5 + 8·3 + 1 = 30 = 0x1E.
+  // CLandBlockStruct::ConstructPolygons (docs/terrain.md): block 0xA9B4, cell (0,0) → 0xA9B40001;
+  // cell (3,5) → 5 + 8·3 + 1 = 30 = 0x1E.
   EXPECT_EQ(land_cell_id(0xA9B4FFFFu, 0, 0), 0xA9B40001u);
   EXPECT_EQ(land_cell_id(0xA9B4FFFFu, 3, 5), 0xA9B4001Eu);
   EXPECT_EQ(land_cell_id(0xA9B4FFFFu, 7, 7), 0xA9B40040u);

@@ -72,7 +72,8 @@ TEST(SceneLightingUboTests, LayoutBPacksTheFrame) {
   const AtmosphereSnapshot snap = noonish(0.4f);
   const LightingModel model = LightingModel::preset(LightingModelKind::kRetailTerrain);
   const SceneLightingUbo u = SceneLightingUbo::build(snap, model);
-  // Retail terrain dots N with S itself (not normalised) and scales by C/255 (spec §4.9).
+  // Retail terrain dots N with S itself (not normalised) and scales by C/255
+  // (CLandBlockStruct::calc_lighting, docs/lighting.md "retail-terrain").
   EXPECT_EQ(u.lights[0].dir_and_range, (Std140Vec4{0.3f, -0.4f, 0.8f, 0.0f}));
   EXPECT_EQ(u.lights[0].color_and_intensity.x, 1.0f);  // 255·f255 rounds to 1
   EXPECT_EQ(u.lights[0].color_and_intensity.w, 1.0f);

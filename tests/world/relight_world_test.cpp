@@ -62,9 +62,10 @@ std::uint32_t u32_at(const std::vector<std::uint8_t>& b, std::size_t off) {
 
 TEST_F(RelightWorldTest, FlatDatGivesTheNoonColourEverywhereAndTheDocumentedFile) {
   // Three level blocks (normals exactly (0,0,1)) and a LandBlockInfo record (0xXXYYFFFE), which
-  // must be skipped. Noon of the builtin Sunny group (ac-formats §8.2, bracket 0.27→0.61): by
-  // spec §4.9 with S_z = 0.708457053 (python3, see tests/capi/capi_test.c): r = min(1, …) = 1,
-  // g = 0.913012862, b = 0.76951772 → bytes truncated (§4.10) (255, 232, 196).
+  // must be skipped. Noon of the builtin Sunny group (docs/sky.md "The builtin region", bracket
+  // 0.27→0.61): by CLandBlockStruct::calc_lighting (docs/lighting.md "retail-terrain") with S_z =
+  // 0.708457053 (python3, see tests/capi/capi_test.c): r = min(1, …) = 1, g = 0.913012862, b =
+  // 0.76951772 → bytes truncated (ACRender::landPolyDraw) (255, 232, 196).
   DatWriter writer(DatWriterOptions{256, 2});
   writer.add(landblock_id(2, 1), encode_landblock(flat(2, 1)));
   writer.add(landblock_id(0, 5), encode_landblock(flat(0, 5)));

@@ -76,7 +76,7 @@ struct Layout {
 
 int run_bench(bool json, int repeats, unsigned threads_opt) {
   using namespace aclight;
-  LightingState state;  // Dereth "Sunny" noon-like (ac-formats §8.2 key 0.61)
+  LightingState state;  // Dereth "Sunny" noon-like (docs/sky.md "The builtin region" key 0.61)
   state.ambient_level = 0.35f;
   state.ambient_color = Color8{230, 230, 255, 255};
   state.sun = Vec3{0.0f, 0.0f, 0.8f};

@@ -21,8 +21,8 @@ struct DemoTime {
   const char* name;
   float t;
 };
-// Day fractions inside the Sunny keyframes (ac-formats §8.2): sunrise glow between 0.21 and
-// 0.27, mid-morning, noon, the evening keyframe at 0.9 approached, and deep night.
+// Day fractions inside the Sunny keyframes (docs/sky.md "The builtin region"): sunrise glow between
+// 0.21 and 0.27, mid-morning, noon, the evening keyframe at 0.9 approached, and deep night.
 constexpr DemoTime kTimes[] = {
     {"dawn", 0.23f}, {"morning", 0.35f}, {"noon", 0.5f}, {"dusk", 0.88f}, {"night", 0.02f}};
 

@@ -1,8 +1,8 @@
 // `aclight ls DAT [--json] [--type NAME]`: every record of a dat, in id order; --type keeps the
-// records of one asset type (its name as `show` prints it, docs/assets.md), judged by the id
-// range and the dat's kind.
-// JSON: {"records": [{"id": 318767104, "size": N, "compressed": false, "date": D,
-// "iteration": I, "version": V}, ...]}. Ids are JSON numbers (as DESIGN.md's region "id").
+// records of one asset type (its name as `show` prints it, docs/assets.md), judged by the id range
+// and the dat's kind. JSON: {"records": [{"id": 318767104, "size": N, "compressed": false, "date":
+// D, "iteration": I, "version": V}, ...]}. Ids are JSON numbers (as the region JSON's "id",
+// docs/dat.md "Region JSON").
 #include <cstdio>
 #include <iostream>
 #include <memory>

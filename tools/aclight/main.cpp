@@ -1,5 +1,5 @@
-// The aclight command-line program: one binary, one file per subcommand (DESIGN.md
-// "Command line"). Uses only the public API.
+// The aclight command-line program: one binary, one file per subcommand (docs/architecture.md
+// "Areas"). Uses only the public API.
 #include <algorithm>
 #include <cstdio>
 #include <exception>

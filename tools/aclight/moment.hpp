@@ -1,4 +1,4 @@
-// The moment options shared by `sky`, `light`, `render` and friends (DESIGN.md "Command line"):
+// The moment options shared by `sky`, `light`, `render` and friends (docs/sky.md "Command line"):
 // --time SECONDS (server time, through the calendar) or --t FRACTION (day fraction), exactly one
 // of them, and --group N to force a day group.
 #pragma once

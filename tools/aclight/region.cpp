@@ -1,6 +1,6 @@
-// `aclight region REGION [--json]` and `aclight region REGION --encode -o FILE`.
-// REGION is a client_portal.dat (record 0x13000000), a region JSON, a raw Region record, or the
-// word `builtin`. --json prints the whole region in the DESIGN.md schema; --encode writes the
+// `aclight region REGION [--json]` and `aclight region REGION --encode -o FILE`. REGION is a
+// client_portal.dat (record 0x13000000), a region JSON, a raw Region record, or the word `builtin`.
+// --json prints the whole region in the schema of docs/dat.md "Region JSON"; --encode writes the
 // binary Region record (what a portal dat would hold at 0x13000000).
 #include "aclight/region.hpp"
 

@@ -24,7 +24,7 @@ struct TerrainArgs {
 
 void add_terrain_options(CLI::App& app, TerrainArgs& args);
 
-// --eye X,Y,Z --target X,Y,Z --fov DEG (DESIGN.md "Camera and drawing flags"): AC world units,
+// --eye X,Y,Z --target X,Y,Z --fov DEG (docs/gpu.md "Command line"): AC world units,
 // z up, vertical field of view (retail 67.5°).
 struct CameraArgs {
   std::string eye, target;

@@ -1,6 +1,6 @@
 // `aclight show` for the geometry records and the terrain records (docs/assets.md "aclight show"):
 // gfxobj, gfxobj_degrade, setup, environment, env_cell, landblock_info, region and landblock.
-// --json prints the keys of the DESIGN.md contract (ids "0x%08X", colours "0xAARRGGBB", floats
+// --json prints the keys of the docs/assets.md contract (ids "0x%08X", colours "0xAARRGGBB", floats
 // in shortest round-trip form, vectors as arrays) plus a few extras; without it a summary.
 #include <cstdio>
 #include <iostream>
@@ -362,7 +362,7 @@ int show_region(const ShowRequest& req) {
   return show(
       req, aclight::decode_region(req.bytes),
       [](const aclight::Region& r, Json& j) {
-        // The region JSON of DESIGN.md "Region JSON", after the show header ("id" stays the
+        // The region JSON of docs/dat.md "Region JSON", after the show header ("id" stays the
         // header's "0x%08X" string).
         const Json region = Json::parse(aclight::region_to_json(r, -1));
         for (const auto& [key, value] : region.items())

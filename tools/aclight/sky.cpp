@@ -1,6 +1,7 @@
 // `aclight sky REGION (--time S | --t F) [--group N] [--json]`: the atmosphere snapshot one light
-// tick produces at that moment (minimum ambient applied, no override; spec retail-behaviour §2,
-// §3.3): lighting, fog and sky objects.
+// tick produces at that moment (minimum ambient applied, no override; SkyDesc, docs/sky.md "Day
+// groups, brackets, lerps", LScape::UseTime (docs/sky.md "SkyClock")): lighting, fog and sky
+// objects.
 #include "aclight/sky.hpp"
 
 #include <cstdio>

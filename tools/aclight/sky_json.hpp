@@ -1,4 +1,4 @@
-// JSON output of sky values for the CLI (DESIGN.md "Command line"): floats in shortest
+// JSON output of sky values for the CLI (docs/sky.md "Command line"): floats in shortest
 // round-trip form (they read back to the same float), colours as [r, g, b] bytes.
 #pragma once
 
@@ -22,7 +22,7 @@ nlohmann::ordered_json json_vec3(Vec3 v);
 // ambient_level_raw, ambient_color, sun, sun_color, fog, sky_objects, and extras.
 nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s);
 
-// REGION argument (DESIGN.md "Command line"): "builtin", a region JSON path, or a
+// REGION argument (docs/dat.md "Records"): "builtin", a region JSON path, or a
 // client_portal.dat path.
 Result<Region> load_region_arg(const std::string& path_or_builtin);
 

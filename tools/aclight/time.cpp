@@ -1,5 +1,7 @@
-// `aclight time REGION --time S [--json]`: the calendar at a server time (spec retail-behaviour
-// §1, §2.3): year, day, season, week day, hour and its name, t, day group, and the date string.
+// `aclight time REGION --time S [--json]`: the calendar at a server time (GameTime,
+// SkyDesc::CalcPresentDayGroup; docs/sky.md "Calendar: stateless and stateful", "Day groups,
+// brackets, lerps"): year, day, season, week day, hour and its name, t, day group, and the
+// date string.
 #include <cstdio>
 #include <iostream>
 #include <memory>
