@@ -157,8 +157,8 @@ TEST(RoadLayers, Table) {
 }
 
 TEST(AlphaChoice, DerethTable) {
-  // docs/terrain-texture.md "Layers, roads and alpha maps" "Dereth": wanted code -> list, map,
-  // rotation (pcode 0x10008508 picks corner index 2).
+  // With Dereth's maps (docs/terrain-texture.md "Layers, roads and alpha maps"): wanted code ->
+  // list, map, rotation (pcode 0x10008508 picks corner index 2).
   const TexMerge m = test::dereth_tex_merge();
   const std::uint32_t pcode = 0x10008508u;
   for (auto [code, rotation] : {std::pair{8u, 0u}, {1u, 1u}, {2u, 2u}, {4u, 3u}}) {
