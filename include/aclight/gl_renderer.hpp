@@ -12,6 +12,7 @@
 #include "aclight/export.hpp"
 #include "aclight/gl_camera.hpp"
 #include "aclight/gl_context.hpp"
+#include "aclight/gl_objects.hpp"
 #include "aclight/image.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/lighting.hpp"
@@ -56,6 +57,19 @@ ACLIGHT_API Color8 terrain_albedo(int terrain_type);
 enum class SkyMode : std::uint8_t {
   kNone,      // retail's clear colour, black, and no sky objects
   kGradient,  // NON-RETAIL: a decorative gradient from the fog colour with a sun glow
+  kRetail,    // the sky pass: TerrainRenderSettings::scene's sky objects (GameSky::Draw)
+};
+
+// What the frame draws besides the terrain, in retail's order (LScape::draw, docs/gpu.md "Draw
+// order"): clear to black → sky_before (SkyMode::kRetail) → terrain → objects (opaque, then the
+// alpha list) → sky_after (the weather pass, when after_drawn). Every draw is lit by
+// outdoor_object_lighting of the frame's snapshot.
+struct SceneDrawList {
+  ObjectRenderer* renderer = nullptr;  // every gfx id below loaded
+  std::vector<ObjectDraw> sky_before, objects, sky_after;
+  SkyPassState before_state, after_state;
+  bool after_drawn = false;
+  bool red_only_ambient = true;  // SetWorldAmbientLight's red-only reading (the default)
 };
 
 struct TerrainRenderSettings {
@@ -70,6 +84,8 @@ struct TerrainRenderSettings {
   // when this is on, the snapshot's fog_on (FOGENABLE) is on and the camera is a perspective one
   // (the orthographic top view is a map view, where SmartBox::DisableFogging turns fog off).
   bool fog = true;
+  // Sky objects (with SkyMode::kRetail) and static objects; nullptr: terrain only.
+  const SceneDrawList* scene = nullptr;
 };
 
 // Uploads a scene once and renders frames of it into an offscreen framebuffer.

@@ -17,9 +17,10 @@
 namespace aclight {
 
 // kInterior: env cells and objects indoors, D3D hardware lights (interior.vert, docs/interior.md).
-enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky, kInterior };
+// kObject: objects and sky objects outdoors, D3D lighting with the sun (object.vert, docs/gpu.md).
+enum class ProgramKind : std::uint8_t { kTerrain, kMesh, kMeshInstanced, kSky, kInterior, kObject };
 ACLIGHT_API std::span<const ProgramKind> all_program_kinds();
-// "terrain", "mesh", "mesh_instanced", "sky", "interior"
+// "terrain", "mesh", "mesh_instanced", "sky", "interior", "object"
 ACLIGHT_API std::string_view program_name(ProgramKind kind);
 
 // Compile-time variants of a program (the defines of shaders/lighting.glsl).

@@ -4,7 +4,8 @@ if(ACLIGHT_BUILD_GL)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   add_library(aclight_gl
     context.cpp shaders.cpp matrix.cpp camera.cpp scene.cpp capture.cpp terrain_renderer.cpp
-    sheet.cpp interior_renderer.cpp interior_capture.cpp)
+    sheet.cpp interior_renderer.cpp interior_capture.cpp object_renderer.cpp
+    object_load.cpp object_lighting.cpp sky_draw.cpp retail_scene.cpp)
   add_library(aclight::aclight_gl ALIAS aclight_gl)
   target_include_directories(aclight_gl PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(aclight_gl PRIVATE ${ACLIGHT_WARNINGS})
@@ -12,7 +13,7 @@ if(ACLIGHT_BUILD_GL)
   # Every shader file, embedded at build time (cmake/Embed.cmake); names in shaders.cpp.
   set(ACLIGHT_SHADERS lighting.glsl vertex_common.glsl surface.glsl terrain.vert terrain.frag
       mesh.vert mesh.frag mesh_instanced.vert mesh_instanced.frag sky.vert sky.frag
-      d3d_lighting.glsl interior.vert interior.frag)
+      d3d_lighting.glsl interior.vert interior.frag object.vert object.frag)
   set(ACLIGHT_SHADERS ${ACLIGHT_SHADERS} PARENT_SCOPE)
   foreach(file IN LISTS ACLIGHT_SHADERS)
     string(MAKE_C_IDENTIFIER "shader_${file}" symbol)

@@ -23,9 +23,10 @@ Result<CapturedLighting> capture_vertex_lighting(GlContext&, ProgramKind kind,
                                                  std::span<const Vec3> normals) {
   if (kind == ProgramKind::kSky)
     return Error{ErrorCode::kUnsupported, "the sky program lights no vertices"};
-  if (kind == ProgramKind::kInterior)
+  if (kind == ProgramKind::kInterior || kind == ProgramKind::kObject)
     return Error{ErrorCode::kUnsupported,
-                 "the interior program reads HardwareLighting: use capture_d3d_lighting"};
+                 "the interior and object programs read HardwareLighting: use "
+                 "capture_d3d_lighting"};
   static const char* const kVaryings[] = {"v_lit", "v_bytes"};
   ACLIGHT_TRY_ASSIGN(const GLuint p, gl_detail::build_program(kind, variant, kVaryings));
   const auto n = static_cast<GLsizei>(normals.size());

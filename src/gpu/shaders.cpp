@@ -24,6 +24,8 @@ ACLIGHT_SHADER(shader_sky_frag)
 ACLIGHT_SHADER(shader_d3d_lighting_glsl)
 ACLIGHT_SHADER(shader_interior_vert)
 ACLIGHT_SHADER(shader_interior_frag)
+ACLIGHT_SHADER(shader_object_vert)
+ACLIGHT_SHADER(shader_object_frag)
 #undef ACLIGHT_SHADER
 }  // namespace aclight::embedded
 
@@ -56,6 +58,8 @@ const EmbeddedFile kFiles[] = {
     ACLIGHT_FILE("d3d_lighting.glsl", shader_d3d_lighting_glsl),
     ACLIGHT_FILE("interior.vert", shader_interior_vert),
     ACLIGHT_FILE("interior.frag", shader_interior_frag),
+    ACLIGHT_FILE("object.vert", shader_object_vert),
+    ACLIGHT_FILE("object.frag", shader_object_frag),
 };
 #undef ACLIGHT_FILE
 
@@ -99,9 +103,9 @@ Status splice(std::string_view name, std::set<std::string>& seen, std::string& o
 }  // namespace
 
 std::span<const ProgramKind> all_program_kinds() {
-  static constexpr ProgramKind kAll[] = {ProgramKind::kTerrain, ProgramKind::kMesh,
+  static constexpr ProgramKind kAll[] = {ProgramKind::kTerrain,       ProgramKind::kMesh,
                                          ProgramKind::kMeshInstanced, ProgramKind::kSky,
-                                         ProgramKind::kInterior};
+                                         ProgramKind::kInterior,      ProgramKind::kObject};
   return kAll;
 }
 
@@ -117,6 +121,8 @@ std::string_view program_name(ProgramKind kind) {
       return "sky";
     case ProgramKind::kInterior:
       return "interior";
+    case ProgramKind::kObject:
+      return "object";
   }
   return "terrain";
 }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "aclight/fog.hpp"
+#include "aclight/gl_object_lighting.hpp"
 #include "gpu/gl_internal.hpp"
 
 namespace aclight {
@@ -145,12 +146,38 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
     glDepthMask(GL_TRUE);
   }
 
+  // The sky pass and the objects (SceneDrawList): D3D-lit with the outdoor light set.
+  const SceneDrawList* scene = settings.scene;
+  if (scene != nullptr && scene->renderer == nullptr)
+    return Error{ErrorCode::kBadValue, "a scene draw list needs its ObjectRenderer"};
+  ObjectRenderer::Pass object_pass;
+  object_pass.camera = settings.camera;
+  HardwareLightingUbo object_lights{};
+  if (scene != nullptr) {
+    object_lights =
+        HardwareLightingUbo::build(outdoor_object_lighting(snapshot, scene->red_only_ambient));
+  }
+  object_pass.lights = &object_lights;
+  const bool top_view = !settings.camera.perspective;
+  auto draw_sky = [&](const std::vector<ObjectDraw>& draws, const SkyPassState& st) -> Status {
+    object_pass.sky = true;
+    object_pass.far_scale = st.far_scale;
+    // Fog on the sky only as the pass sets it (m_override_enabled).
+    object_pass.fog = fog_applies(snapshot.fog_on && settings.fog && st.fog_enable, top_view,
+                                  /*additive_surface=*/false);
+    return scene->renderer->draw(draws, object_pass);
+  };
+  if (scene != nullptr && settings.sky == SkyMode::kRetail && !scene->sky_before.empty()) {
+    ACLIGHT_TRY(draw_sky(scene->sky_before, scene->before_state));
+  }
+
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.ubo);
   glUseProgram(prog);
   set_mat4(prog, "u_view", settings.camera.view);
   set_mat4(prog, "u_proj", settings.camera.proj);
-  const bool fog = fog_applies(snapshot.fog_on && settings.fog, !settings.camera.perspective,
+  const bool fog = fog_applies(snapshot.fog_on && settings.fog, top_view,
                                /*additive_surface=*/false);
   glUniform1i(glGetUniformLocation(prog, "u_fog"), fog ? 1 : 0);
   const Vec3 eye = settings.camera.eye;
@@ -163,6 +190,16 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
     glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
   }
   glDrawElements(GL_TRIANGLES, s.index_count, GL_UNSIGNED_INT, nullptr);
+  if (scene != nullptr) {
+    if (!scene->objects.empty()) {
+      object_pass.sky = false;
+      object_pass.fog = fog;
+      ACLIGHT_TRY(scene->renderer->draw(scene->objects, object_pass));
+    }
+    if (settings.sky == SkyMode::kRetail && scene->after_drawn && !scene->sky_after.empty()) {
+      ACLIGHT_TRY(draw_sky(scene->sky_after, scene->after_state));
+    }
+  }
   glFinish();
   if (glGetError() != GL_NO_ERROR) return gl_detail::gl_error("drawing the terrain");
   return {};

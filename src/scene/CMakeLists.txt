@@ -2,4 +2,5 @@
 # terrain LOD ring.
 target_sources(aclight PRIVATE
   sky_pass.cpp
+  scene_objects.cpp
   lod_window.cpp)

@@ -24,7 +24,7 @@ struct RenderArgs {
   std::string albedo = "palette";
   CameraArgs camera;
   std::string fog = "on";
-  std::string sky = "none";
+  SceneArgs scene;
   std::string output;
 };
 
@@ -46,13 +46,8 @@ int run(const RenderArgs& a) {
   if (a.view != "top" && a.view != "perspective")
     return fail("--view: top or perspective, got \"" + a.view + "\"");
   if (a.fog != "on" && a.fog != "off") return fail("--fog: on or off, got \"" + a.fog + "\"");
-  if (a.sky == "retail") {
-    return fail(
-        "--sky retail: the sky pass (sky objects from portal assets) is not drawn yet; use none "
-        "(retail's black clear) or gradient (non-retail)");
-  }
-  if (a.sky != "none" && a.sky != "gradient")
-    return fail("--sky: retail, none or gradient, got \"" + a.sky + "\"");
+  auto sky = sky_mode(a.scene);
+  if (!sky) return fail(sky.error());
   if (a.albedo != "palette" && a.albedo != "white")
     return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
   const bool top = a.view == "top" && a.camera.eye.empty();
@@ -96,9 +91,15 @@ int run(const RenderArgs& a) {
         a.view == "top" ? Camera::top(*scene) : Camera::perspective_view(*scene, aspect);
   }
   settings.fog = a.fog == "on";
-  settings.sky = a.sky == "gradient" ? SkyMode::kGradient : SkyMode::kNone;
   settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
   settings.model = *model;
+  auto retail = make_retail_scene(**ctx, a.scene, *sky, a.terrain, *scene);
+  if (!retail) return fail(retail.error());
+  if (Status st =
+          prepare_scene_frame(retail->get(), *sky, *snapshot, *scene, settings, snapshot->time);
+      !st) {
+    return fail(st.error());
+  }
   auto renderer = TerrainRenderer::create(**ctx, *scene, size.first, size.second);
   if (!renderer) return fail(renderer.error());
   if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());
@@ -132,10 +133,7 @@ CommandRegistrar reg{
       add_camera_options(app, a->camera);
       app.add_option("--fog", a->fog, "on, or off (the player's \"Disable distance fog\" option)")
           ->capture_default_str();
-      app.add_option("--sky", a->sky,
-                     "none (retail's black clear, no sky objects), gradient (NON-RETAIL "
-                     "background), retail (the sky pass; not drawn yet)")
-          ->capture_default_str();
+      add_scene_options(app, a->scene);
       app.add_option("-o,--output", a->output, "output PNG")->required();
       return [a] { return run(*a); };
     }};

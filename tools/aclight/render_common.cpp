@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
+#include "aclight/asset_cache.hpp"
 #include "aclight/dat.hpp"
 #include "aclight/scene_lod.hpp"
 #include "command.hpp"
@@ -187,6 +189,76 @@ Result<LightingModel> model_by_name(const std::string& name) {
   for (std::string_view n : lighting_model_names())
     names += (names.empty() ? "" : ", ") + std::string(n);
   return Error{ErrorCode::kParse, "unknown model \"" + name + "\" (one of " + names + ")"};
+}
+
+void add_scene_options(CLI::App& app, SceneArgs& args) {
+  app.add_option("--portal", args.portal,
+                 "client_portal.dat with the sky and object meshes (e.g. from `aclight synth "
+                 "assets`)");
+  app.add_option("--sky", args.sky,
+                 "retail (the sky pass: the day group's sky objects from --portal; the default "
+                 "with --portal), none (retail's black clear, no sky objects; the default "
+                 "without), gradient (NON-RETAIL background)");
+  app.add_flag("--objects", args.objects,
+               "draw the landblocks' static objects and buildings (LandBlockInfo records of the "
+               "cell dat: --terrain's, or client_cell_1.dat beside --portal)");
+}
+
+Result<SkyMode> sky_mode(const SceneArgs& args) {
+  const std::string sky = args.sky.empty() ? (args.portal.empty() ? "none" : "retail") : args.sky;
+  if (sky == "none") return SkyMode::kNone;
+  if (sky == "gradient") return SkyMode::kGradient;
+  if (sky == "retail") {
+    if (args.portal.empty())
+      return Error{ErrorCode::kBadValue, "--sky retail draws sky objects from --portal PORTAL.dat"};
+    return SkyMode::kRetail;
+  }
+  return Error{ErrorCode::kParse, "--sky: retail, none or gradient, got \"" + sky + "\""};
+}
+
+std::string object_cell_dat(const SceneArgs& scene, const TerrainArgs& terrain) {
+  if (terrain.terrain != "builtin" && terrain.terrain != "flat") return terrain.terrain;
+  if (scene.portal.empty()) return {};
+  const std::filesystem::path beside =
+      std::filesystem::path(scene.portal).parent_path() / "client_cell_1.dat";
+  std::error_code ec;
+  return std::filesystem::exists(beside, ec) ? beside.string() : std::string{};
+}
+
+Result<std::unique_ptr<RetailScene>> make_retail_scene(GlContext& context, const SceneArgs& args,
+                                                       SkyMode sky, const TerrainArgs& terrain,
+                                                       const TerrainScene& scene) {
+  if (sky != SkyMode::kRetail && !args.objects) return std::unique_ptr<RetailScene>{};
+  if (args.portal.empty())
+    return Error{ErrorCode::kBadValue, "--objects draws meshes from --portal PORTAL.dat"};
+  const std::string cell = args.objects ? object_cell_dat(args, terrain) : std::string{};
+  if (args.objects && cell.empty()) {
+    return Error{ErrorCode::kBadValue,
+                 "--objects: no cell dat (give --terrain CELL.dat, or put client_cell_1.dat "
+                 "beside --portal)"};
+  }
+  ACLIGHT_TRY_ASSIGN(AssetCache cache, AssetCache::open(args.portal, cell));
+  ACLIGHT_TRY_ASSIGN(std::unique_ptr<RetailScene> rs,
+                     RetailScene::create(context, std::make_shared<AssetCache>(std::move(cache))));
+  if (args.objects) ACLIGHT_TRY(rs->add_landblock_objects(scene));
+  return rs;
+}
+
+Status prepare_scene_frame(RetailScene* scene, SkyMode sky, const AtmosphereSnapshot& snapshot,
+                           const TerrainScene& terrain, TerrainRenderSettings& settings,
+                           double now) {
+  settings.sky = sky;
+  settings.scene = nullptr;
+  if (scene == nullptr) return {};
+  if (sky == SkyMode::kRetail) {
+    SkyPassContext context;
+    context.fog_user_disabled = !settings.fog;
+    ACLIGHT_TRY(scene->update_sky(snapshot, terrain, settings.camera.eye, context, now));
+  } else {
+    scene->clear_sky();
+  }
+  settings.scene = &scene->draw_list();
+  return {};
 }
 
 }  // namespace aclight::cli

@@ -51,6 +51,30 @@ std::optional<std::pair<int, int>> block_of(float x, float y);
 Result<std::pair<int, int>> parse_size(const std::string& text);
 Result<LightingModel> model_by_name(const std::string& name);
 
+// --portal, --sky and --objects (DESIGN.md "Camera and drawing flags"): the sky pass and the
+// static objects from portal assets.
+struct SceneArgs {
+  std::string portal;  // client_portal.dat
+  std::string sky;     // retail | none | gradient; empty: retail with --portal, else none
+  bool objects = false;
+};
+void add_scene_options(CLI::App& app, SceneArgs& args);
+// The --sky value after its default.
+Result<SkyMode> sky_mode(const SceneArgs& args);
+// The cell dat objects come from: --terrain when it is a dat, else client_cell_1.dat beside
+// --portal (what `aclight synth assets` writes), else none.
+std::string object_cell_dat(const SceneArgs& scene, const TerrainArgs& terrain);
+// The RetailScene of the arguments (nullptr when neither the sky pass nor objects are asked
+// for), with the scene's static objects added.
+Result<std::unique_ptr<RetailScene>> make_retail_scene(GlContext& context, const SceneArgs& args,
+                                                       SkyMode sky, const TerrainArgs& terrain,
+                                                       const TerrainScene& scene);
+// One frame of the scene: the sky lists for `snapshot` and the camera's eye (SkyMode::kRetail),
+// and the settings' scene pointer.
+Status prepare_scene_frame(RetailScene* scene, SkyMode sky, const AtmosphereSnapshot& snapshot,
+                           const TerrainScene& terrain, TerrainRenderSettings& settings,
+                           double now);
+
 }  // namespace aclight::cli
 
 #endif  // ACLIGHT_HAVE_GL

@@ -1,0 +1,62 @@
+// square_assets: the GfxObj and Surface records through their encoders, in a DatWriter, opened
+// from memory.
+#include "gpu/scene_test_assets.hpp"
+
+#include <stdexcept>
+
+#include "aclight/asset_cache.hpp"
+#include "aclight/bsp.hpp"
+#include "aclight/dat.hpp"
+#include "aclight/gfxobj.hpp"
+#include "aclight/surface.hpp"
+
+namespace aclight::test {
+
+std::shared_ptr<const AssetCache> square_assets(const SquareSpec& s) {
+  GfxObj g;
+  g.id = kSquareGfxObj;
+  g.surfaces = {kSquareSurface};
+  const float h = s.half;
+  // Counter-clockwise seen from below: (−,−), (−,+), (+,+), (+,−); reversed seen from above.
+  const float xy[4][2] = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
+  for (int i = 0; i < 4; ++i) {
+    const int k = s.facing_down ? i : 3 - i;
+    Vertex v;
+    v.id = static_cast<std::uint16_t>(i);
+    v.position = Vec3{xy[k][0], xy[k][1], s.z};
+    v.normal = s.normal;
+    v.uvs = {Uv{0.0f, 0.0f}};
+    g.vertices.push_back(v);
+  }
+  Polygon p;
+  p.stippling = 0;
+  p.sides_type = kSidesSingle;
+  p.pos_surface = 0;
+  p.vertex_ids = {0, 1, 2, 3};
+  p.pos_uv_indices = {0, 0, 0, 0};
+  g.polygons = {p};
+  // A one-node drawing BSP (BPOL) holding the polygon.
+  BspNode node;
+  node.tag = kBspBPOL;
+  node.plane = polygon_plane(g.vertices, p);
+  node.sphere = Sphere{Vec3{0.0f, 0.0f, s.z}, h * 1.5f};
+  node.polygons = {0};
+  g.drawing_bsp.nodes.push_back(node);
+  Surface surf;
+  surf.id = kSquareSurface;
+  surf.type = kSurfaceBase1Solid;
+  surf.color = s.color;
+  surf.luminosity = s.luminosity;
+  surf.translucency = s.translucency;
+  surf.diffuse = 1.0f;
+  DatWriter w;
+  w.add(kSquareGfxObj, encode_gfxobj(g));
+  w.add(kSquareSurface, encode_surface(surf));
+  auto bytes = w.build();
+  if (!bytes) throw std::runtime_error(bytes.error().message);
+  auto dat = DatFile::open_memory(std::move(*bytes));
+  if (!dat) throw std::runtime_error(dat.error().message);
+  return std::make_shared<const AssetCache>(std::move(*dat), std::nullopt);
+}
+
+}  // namespace aclight::test
