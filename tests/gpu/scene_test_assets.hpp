@@ -27,6 +27,18 @@ struct SquareSpec {
   float translucency = 0.0f;
 };
 
+// A 5 × 5 vertex grid at z = 0, vertex (i, j) at (x0 + step·i, y0 + step·j), 16 quads facing up
+// (counter-clockwise seen from above), every vertex with its own lighting normal `normals[5j+i]`,
+// on kSquareSurface (solid `color`, luminosity `luminosity`).
+inline constexpr std::uint32_t kGridGfxObj = 0x01000002u;
+struct GridSpec {
+  float x0 = 4.5f, y0 = 4.5f, step = 10.0f;
+  Vec3 normals[25];
+  std::uint32_t color = 0xFFFFFFFFu;
+  float luminosity = 0.0f;
+};
+std::shared_ptr<const AssetCache> grid_assets(const GridSpec& spec);
+
 // A portal dat holding kSquareGfxObj (one quad, sides_type 0) on kSquareSurface (solid colour).
 std::shared_ptr<const AssetCache> square_assets(const SquareSpec& spec);
 
