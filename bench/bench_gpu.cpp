@@ -9,9 +9,12 @@
 #ifdef ACLIGHT_HAVE_GL
 #include <memory>
 
+#include "aclight/asset_cache.hpp"
 #include "aclight/builtin_terrain.hpp"
 #include "aclight/gl.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
+#include "aclight/synthetic_assets.hpp"
 
 namespace aclight {
 namespace {
@@ -118,6 +121,83 @@ void BM_RetailSceneFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_RetailSceneFrame)
     ->ArgNames({"lod"})
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The full retail scene (issue 11 "Performance"; docs/gpu.md "Frame rate"): the 11 × 11 LOD
+// window around block 0xAAB5 of the builtin landscape, the sky pass (the builtin region's Sunny
+// day group at noon, sky meshes from `synth assets`, rebuilt every frame as GameSky::UseTime
+// runs every frame) and the LandBlockInfo objects (house, trees), at 1280 × 720, from the
+// demo's camera across the house.
+void BM_RetailSceneFull(benchmark::State& state) {
+  GlContext* ctx = context();
+  if (ctx == nullptr) {
+    state.SkipWithError("no EGL device");
+    return;
+  }
+  auto region = load_region("builtin");
+  auto dats = region ? build_synthetic_assets(*region) : Result<SyntheticAssetDats>(region.error());
+  if (!dats) {
+    state.SkipWithError(dats.error().message.c_str());
+    return;
+  }
+  auto portal = DatFile::open_memory(dats->portal);
+  auto cell = DatFile::open_memory(dats->cell);
+  if (!portal || !cell) {
+    state.SkipWithError("synthetic dats do not open");
+    return;
+  }
+  auto assets = std::make_shared<const AssetCache>(std::move(*portal), std::move(*cell));
+  const auto table = terrain_height_table(*region);
+  auto lbs = builtin_terrain(TerrainArea{0xA5, 0xB0, 11}, table);
+  const TerrainScene scene = make_terrain_scene(*lbs, table, LodMode::kRetail, 0xAA, 0xB5);
+  auto retail = RetailScene::create(*ctx, assets);
+  if (!retail) {
+    state.SkipWithError(retail.error().message.c_str());
+    return;
+  }
+  if (Status st = (*retail)->add_landblock_objects(scene); !st) {
+    state.SkipWithError(st.error().message.c_str());
+    return;
+  }
+  constexpr int kW = 1280, kH = 720;
+  auto renderer = TerrainRenderer::create(*ctx, scene, kW, kH);
+  if (!renderer) {
+    state.SkipWithError(renderer.error().message.c_str());
+    return;
+  }
+  Moment m;
+  m.t = 0.5f;
+  m.group = 0;
+  auto snap = snapshot_at(*region, m);
+  TerrainRenderSettings s;
+  s.width = kW;
+  s.height = kH;
+  const float ox = scene.origin_x, oy = scene.origin_y;
+  s.camera = Camera::look_at(Vec3{32655.0f - ox, 34770.0f - oy, 78.0f},
+                             Vec3{32740.0f - ox, 34850.0f - oy, 50.0f}, 67.5f, float(kW) / kH);
+  s.model = LightingModel::preset(LightingModelKind::kRetailTerrain);
+  const bool sky = state.range(0) != 0;  // 0: objects and terrain only, for comparison
+  s.sky = sky ? SkyMode::kRetail : SkyMode::kNone;
+  s.scene = &(*retail)->draw_list();
+  double now = 0.0;
+  for (auto _ : state) {
+    Status st =
+        sky ? (*retail)->update_sky(*snap, scene, s.camera.eye, SkyPassContext{}, now) : Status{};
+    if (st) st = (*renderer)->draw(*snap, s);
+    if (!st) state.SkipWithError(st.error().message.c_str());
+    now += 1.0 / 30.0;
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["objects"] = static_cast<double>((*retail)->draw_list().objects.size());
+  state.counters["sky_objects"] = static_cast<double>((*retail)->draw_list().sky_before.size());
+  state.SetLabel(ctx->renderer());
+}
+BENCHMARK(BM_RetailSceneFull)
+    ->ArgNames({"sky"})
     ->Arg(1)
     ->Arg(0)
     ->Unit(benchmark::kMillisecond)

@@ -60,6 +60,11 @@ class ACLIGHT_API ObjectRenderer {
     // subsets first and the alpha list after them, far to near.
     bool sky = false;
     float far_scale = kSkyFarScale;
+    // Sky pass only: draw only where the depth buffer still holds the clear value (fragments at
+    // depth 1 through glDepthRange(1, 1), test LEQUAL). After opaque geometry that wrote depth this
+    // gives the pixels of drawing the sky first with ALWAYS and the opaque geometry over it,
+    // without shading the sky under the terrain (docs/gpu.md "Frame rate").
+    bool only_uncovered = false;
   };
   // Draws into the framebuffer that is bound, with SceneLighting (fog) at binding point 0 as the
   // terrain renderer binds it. Every id must be loaded.

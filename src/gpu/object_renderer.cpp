@@ -141,6 +141,10 @@ Status ObjectRenderer::draw(std::span<const ObjectDraw> draws, const Pass& pass)
   glFrontFace(GL_CCW);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(pass.sky ? GL_ALWAYS : GL_LESS);
+  if (pass.sky && pass.only_uncovered) {
+    glDepthRange(1.0, 1.0);
+    glDepthFunc(GL_LEQUAL);
+  }
 
   struct Deferred {
     const ObjectDraw* draw;
@@ -208,6 +212,7 @@ Status ObjectRenderer::draw(std::span<const ObjectDraw> draws, const Pass& pass)
   }
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
+  glDepthRange(0.0, 1.0);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glBindVertexArray(0);

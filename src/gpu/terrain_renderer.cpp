@@ -167,9 +167,11 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
                                   /*additive_surface=*/false);
     return scene->renderer->draw(draws, object_pass);
   };
-  if (scene != nullptr && settings.sky == SkyMode::kRetail && !scene->sky_before.empty()) {
-    ACLIGHT_TRY(draw_sky(scene->sky_before, scene->before_state));
-  }
+  // The before pass comes first in retail (GameSky::Draw(0) before the landblocks). The terrain is
+  // opaque and overwrites it, so it is drawn right after the terrain, only where the terrain left
+  // the clear depth: the same pixels, without shading the sky under the ground.
+  const bool sky_before =
+      scene != nullptr && settings.sky == SkyMode::kRetail && !scene->sky_before.empty();
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -190,6 +192,11 @@ Status TerrainRenderer::draw(const AtmosphereSnapshot& snapshot,
     glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
   }
   glDrawElements(GL_TRIANGLES, s.index_count, GL_UNSIGNED_INT, nullptr);
+  if (sky_before) {
+    object_pass.only_uncovered = true;
+    ACLIGHT_TRY(draw_sky(scene->sky_before, scene->before_state));
+    object_pass.only_uncovered = false;
+  }
   if (scene != nullptr) {
     if (!scene->objects.empty()) {
       object_pass.sky = false;

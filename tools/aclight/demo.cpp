@@ -1,9 +1,10 @@
 // aclight demo, the main job of `make demo` (issues 5, 11): renders the builtin region's Sunny
 // day into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day,
-// a perspective view at noon, retail beside legacy at dusk, the retail scene from inside its LOD
-// window at dawn, noon and dusk, the LOD window from above beside full resolution, the `curves`
-// plot, and the synthetic assets of `synth assets` with a contact sheet of their textures) and
-// prints what it wrote with a short table of the atmosphere at those times.
+// a perspective view at noon, retail beside legacy at dusk, the retail scene (sky pass, objects,
+// LOD window, fog) on the synthetic assets at dawn, noon and dusk, the sky pass from dawn to night,
+// the LOD window from above beside full resolution, the `curves` plot, and the synthetic assets of
+// `synth assets` with a contact sheet of their textures) and prints what it wrote with a short
+// table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
 #include <cstdio>
@@ -137,26 +138,58 @@ int run_demo(const std::string& out_dir) {
   if (Status st = write_png_rgba(cmp_path, cmp); !st) return fail(st.error());
   wrote.push_back(cmp_path);
 
-  // 3. The retail scene: the 11 × 11 LOD window around the viewer's block, seen from inside it
-  // with retail's field of view, radial fog and black clear, at dawn, noon and dusk.
+  // 3. The synthetic assets (docs/assets.md "Synthetic assets") and a contact sheet of their
+  // textures, by the `synth` and `extract` subcommands.
+  const std::string assets_dir = out_dir + "/assets";
+  const std::string textures_path = out_dir + "/asset_textures.png";
+  const bool have_assets = run_subcommand("synth", {"assets", "-o", assets_dir}) == 0;
+  if (have_assets && run_subcommand("extract", {assets_dir + "/client_portal.dat",
+                                                "--contact-sheet", textures_path}) == 0) {
+    wrote.push_back(assets_dir + "/client_portal.dat");
+    wrote.push_back(assets_dir + "/client_cell_1.dat");
+    wrote.push_back(textures_path);
+  } else {
+    std::fprintf(stderr, "aclight demo: synth assets failed; skipped\n");
+  }
+
+  // 4. The retail scene (docs/gpu.md "Draw order"): the 11 × 11 LOD window around block 0xAAB5
+  // of the synthetic assets, the sky pass from their sky meshes, the LandBlockInfo's house and
+  // trees, radial vertex fog and the black clear, at dawn, noon and dusk; then the sky alone,
+  // looking east and up, from dawn to night.
   TerrainArgs window;
+  window.block = "0xA5B0";
   window.blocks = 11;
-  window.lod = "retail";  // rings around the centre block, 0xAEB9
+  window.lod = "retail";  // rings around the centre block, 0xAAB5
   auto rings = load_terrain_scene(*region, window);
   if (!rings) return fail(rings.error());
+  SceneArgs scene_args;
+  scene_args.portal = assets_dir + "/client_portal.dat";
+  scene_args.objects = true;
+  const SkyMode sky = have_assets ? SkyMode::kRetail : SkyMode::kNone;
+  if (!have_assets) scene_args.objects = false;
+  auto retail = make_retail_scene(**ctx, scene_args, sky, window, *rings);
+  if (!retail) return fail(retail.error());
+  const Vec3 to_scene{rings->origin_x, rings->origin_y, 0.0f};
+  auto scene_cam = [&](Vec3 eye, Vec3 target, float fov, float aspect) {
+    return Camera::look_at(Vec3{eye.x - to_scene.x, eye.y - to_scene.y, eye.z},
+                           Vec3{target.x - to_scene.x, target.y - to_scene.y, target.z}, fov,
+                           aspect);
+  };
   constexpr int kSW = 640, kSH = 360;
   auto sr = TerrainRenderer::create(**ctx, *rings, kSW, kSH);
   if (!sr) return fail(sr.error());
   TerrainRenderSettings ss;
   ss.width = kSW;
   ss.height = kSH;
-  const float eye_z = rings->bounds.min.z + 0.75f * (rings->bounds.max.z - rings->bounds.min.z);
-  ss.camera = Camera::look_at(Vec3{1056.0f, 1056.0f, eye_z}, Vec3{1856.0f, 1656.0f, eye_z - 160.0f},
-                              67.5f, float(kSW) / float(kSH));
+  // From the south-west corner of block 0xAAB5 across the house and the trees to the north-east.
+  const Vec3 eye{32655.0f, 34770.0f, 78.0f}, target{32740.0f, 34850.0f, 50.0f};
+  ss.camera = scene_cam(eye, target, 67.5f, float(kSW) / float(kSH));
   ss.model = *LightingModel::from_name("retail-terrain");
   std::vector<RgbaImage> day;
   std::vector<std::string> day_names;
   for (std::size_t i : {std::size_t{0}, std::size_t{2}, std::size_t{3}}) {
+    if (Status r = prepare_scene_frame(retail->get(), sky, snaps[i], *rings, ss, 0.0); !r)
+      return fail(r.error());
     if (Status r = (*sr)->draw(snaps[i], ss); !r) return fail(r.error());
     day.push_back((*sr)->read_image());
     char buf[96];
@@ -167,11 +200,64 @@ int run_demo(const std::string& out_dir) {
   }
   const RgbaImage scene_sheet = compose_sheet(
       {day}, {}, day_names,
-      "retail scene: LOD rings around block 0xAEB9, radial vertex fog, black clear (no sky pass "
-      "yet)");
+      "retail scene on SYNTHETIC assets: sky pass, LOD rings around 0xAAB5, objects, radial fog");
   const std::string scene_path = out_dir + "/retail_scene.png";
   if (Status st = write_png_rgba(scene_path, scene_sheet); !st) return fail(st.error());
   wrote.push_back(scene_path);
+  {
+    // The same view at 1280 × 720 at noon (the README picture).
+    auto big_r = TerrainRenderer::create(**ctx, *rings, kW, kH);
+    if (!big_r) return fail(big_r.error());
+    TerrainRenderSettings bs = ss;
+    bs.width = kW;
+    bs.height = kH;
+    bs.camera = scene_cam(eye, target, 67.5f, float(kW) / float(kH));
+    if (Status r = prepare_scene_frame(retail->get(), sky, snaps[2], *rings, bs, 0.0); !r)
+      return fail(r.error());
+    if (Status r = (*big_r)->draw(snaps[2], bs); !r) return fail(r.error());
+    RgbaImage img = (*big_r)->read_image();
+    draw_label(img, 16, 16,
+               "retail scene, noon (t = 0.50): synthetic sky and objects (aclight synth assets)",
+               22);
+    const std::string path = out_dir + "/retail_scene_noon.png";
+    if (Status st = write_png_rgba(path, img); !st) return fail(st.error());
+    wrote.push_back(path);
+  }
+  if (have_assets) {
+    constexpr DemoTime kSkyTimes[] = {{"dawn", 0.22f}, {"morning", 0.3f},   {"late morning", 0.4f},
+                                      {"noon", 0.5f},  {"afternoon", 0.6f}, {"evening", 0.75f},
+                                      {"dusk", 0.88f}, {"night", 0.97f}};
+    constexpr int kTW = 400, kTH = 225;
+    auto skr = TerrainRenderer::create(**ctx, *rings, kTW, kTH);
+    if (!skr) return fail(skr.error());
+    TerrainRenderSettings ks = ss;
+    ks.width = kTW;
+    ks.height = kTH;
+    // From the house, east (where the bodies rise at rotation 0) and 22° up, fov 90°.
+    ks.camera = scene_cam(Vec3{32712.0f, 34824.0f, 80.0f}, Vec3{33712.0f, 34824.0f, 480.0f}, 90.0f,
+                          float(kTW) / float(kTH));
+    std::vector<std::vector<RgbaImage>> sky_rows(2);
+    std::vector<std::string> sky_cols;
+    for (std::size_t i = 0; i < std::size(kSkyTimes); ++i) {
+      auto snap = at(*region, kSkyTimes[i].t);
+      if (!snap) return fail(snap.error());
+      if (Status r = prepare_scene_frame(retail->get(), sky, *snap, *rings, ks, 0.0); !r)
+        return fail(r.error());
+      if (Status r = (*skr)->draw(*snap, ks); !r) return fail(r.error());
+      RgbaImage img = (*skr)->read_image();
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s t=%.2f", kSkyTimes[i].name,
+                    static_cast<double>(kSkyTimes[i].t));
+      draw_label(img, 8, 8, buf, 16);
+      sky_rows[i / 4].push_back(std::move(img));
+    }
+    const RgbaImage sky_sheet = compose_sheet(
+        sky_rows, {}, {},
+        "sky pass from dawn to night, looking east, fov 90 (SYNTHETIC sky meshes, builtin region)");
+    const std::string sky_path = out_dir + "/sky_pass.png";
+    if (Status st = write_png_rgba(sky_path, sky_sheet); !st) return fail(st.error());
+    wrote.push_back(sky_path);
+  }
 
   // 4. The LOD window from above beside the same blocks at full resolution, at noon.
   TerrainArgs all = window;
@@ -203,20 +289,6 @@ int run_demo(const std::string& out_dir) {
   } else {
     std::fprintf(stderr, "aclight demo: curves %s\n",
                  rc < 0 ? "is not built in; skipped" : "failed; skipped");
-  }
-
-  // 4. The synthetic assets (docs/assets.md "Synthetic assets") and a contact sheet of their
-  // textures, by the `synth` and `extract` subcommands.
-  const std::string assets_dir = out_dir + "/assets";
-  const std::string textures_path = out_dir + "/asset_textures.png";
-  if (run_subcommand("synth", {"assets", "-o", assets_dir}) == 0 &&
-      run_subcommand("extract",
-                     {assets_dir + "/client_portal.dat", "--contact-sheet", textures_path}) == 0) {
-    wrote.push_back(assets_dir + "/client_portal.dat");
-    wrote.push_back(assets_dir + "/client_cell_1.dat");
-    wrote.push_back(textures_path);
-  } else {
-    std::fprintf(stderr, "aclight demo: synth assets failed; skipped\n");
   }
 
   std::printf("aclight demo: wrote\n");
