@@ -1,10 +1,6 @@
 // check_dat and `aclight check` on the dats `aclight synth assets` writes (write_synthetic_assets,
 // docs/assets.md "Synthetic assets"): every record of both dats decodes and round-trips, every
 // texture resolves, and the counts and bytes per type are those of the dats' own directories.
-//
-// `aclight synth assets` comes from its own branch: until it is in the tree this file holds no
-// test (the guard can go once synthetic_assets.hpp is in main).
-#if __has_include("aclight/synthetic_assets.hpp")
 #include <gtest/gtest.h>
 
 #include <map>
@@ -102,5 +98,3 @@ TEST(SynthAssetsCheck, CliOnSynthAssetsExitsZero) {
 
 }  // namespace
 }  // namespace aclight
-
-#endif  // __has_include("aclight/synthetic_assets.hpp")
