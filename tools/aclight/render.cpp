@@ -31,7 +31,11 @@ struct RenderArgs {
 };
 
 int run(const RenderArgs& a) {
-  if (!a.cell.cell.empty()) return run_render_cell(a.cell, a.camera, a.size, a.output);
+  if (!a.cell.cell.empty()) {
+    CellRenderArgs cell = a.cell;
+    cell.portal = a.scene.portal;  // one --portal for the sky, the objects and the cells
+    return run_render_cell(cell, a.camera, a.size, a.output);
+  }
   if (a.region.empty() || (a.moment.time.empty() && a.moment.t.empty())) {
     (void)fail("render needs REGION and one of --time, --t (or --cell with --portal, --cell-dat)");
     return 2;

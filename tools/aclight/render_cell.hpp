@@ -24,7 +24,8 @@ struct CellRenderArgs {
   std::string objects = "on";
   std::string walk = "portals";
 };
-// --cell, --portal, --cell-dat, --ambient, --player-light, --objects, --walk.
+// --cell, --cell-dat, --ambient, --player-light, --cell-objects, --walk (--portal is the
+// scene's, render_common.hpp).
 void add_cell_render_options(CLI::App& app, CellRenderArgs& args);
 
 // The default camera of a cell: at the centre of its CellStruct's vertices, looking at the
@@ -34,7 +35,7 @@ void default_cell_view(const InteriorCell& cell, Vec3& eye, Vec3& target);
 // The reverse view (bake --png): from just inside the first portal back to the cell's centre.
 void portal_cell_view(const InteriorCell& cell, Vec3& eye, Vec3& target);
 
-// --ambient red-only|all|none, --player-light on|off, --objects on|off into options (the
+// --ambient red-only|all|none, --player-light on|off, --cell-objects on|off into options (the
 // player stands at `eye`).
 Result<CellViewOptions> cell_view_options(const CellRenderArgs& args, Vec3 eye);
 
