@@ -2,7 +2,8 @@
 # (Debian packages only, scripts/install-deps.sh), configure with CMake presets and build.
 JOBS ?= $(shell nproc)
 FUZZ_RUNS ?= 20000
-# WERROR=ON turns compiler warnings into errors (CI: .ci/run).
+# WERROR=ON turns compiler warnings into errors in the release build (gcc; CI: .ci/run). The
+# clang sanitizer build shows its warnings without failing on them.
 WERROR ?= OFF
 
 .PHONY: demo test deps release asan fuzz fuzz-run bench clean format
@@ -15,7 +16,7 @@ release: deps
 	@cmake --build --preset release -j $(JOBS)
 
 asan: deps
-	@cmake --preset asan -DACLIGHT_WERROR=$(WERROR) >/dev/null
+	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS)
 
 fuzz: deps
