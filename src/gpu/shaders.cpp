@@ -136,6 +136,7 @@ std::string stage_file(ProgramKind kind, bool fragment) {
       return "vertex_color.frag";
     case ProgramKind::kSky:
     case ProgramKind::kInterior:
+    case ProgramKind::kObject:
       break;
   }
   return std::string(program_name(kind)) + ".frag";
