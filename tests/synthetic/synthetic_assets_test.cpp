@@ -368,7 +368,9 @@ TEST_F(SyntheticAssets, DungeonCellsAreJoinedByPortalsThatMeet) {
     EXPECT_FALSE(c.seen_outside());
     ASSERT_EQ(c.static_objects.size(), id == kSynthDungeonCells[1] ? 2u : 1u);
     EXPECT_EQ(c.static_objects[0].id, kSynthTorchSetup);
-    if (c.static_objects.size() == 2) EXPECT_EQ(c.static_objects[1].id, kSynthCrateGfxObj);
+    if (c.static_objects.size() == 2) {
+      EXPECT_EQ(c.static_objects[1].id, kSynthCrateGfxObj);
+    }
     EXPECT_EQ(c.visible_cells.size(), 2u);
     EXPECT_EQ(c.surface_did(3), kSynthSurfacePortal);
     cells[static_cast<std::uint16_t>(id & 0xFFFF)] = c;
