@@ -1,10 +1,10 @@
 // Objects and sky objects on the GPU (library aclight_gl; docs/gpu.md "Objects", "Sky pass"):
-// GfxObj meshes (fan triangles per surface, ac-assets' ConstructMesh) with their Surfaces and
-// decoded textures, lit as retail lights outdoor objects (D3D fixed function: the sun in slot 0
-// and the quantised world ambient, material emissive = luminosity, NORMALIZENORMALS), texture
-// stage MODULATE, the per-surface blend and alpha-test table of D3DPolyRender::SetSurface,
-// back-face culling with counter-clockwise front faces, radial vertex fog. The terrain renderer
-// calls these in retail's order (SceneDrawList in gl_renderer.hpp).
+// GfxObj meshes (fan triangles per surface, D3DPolyRender::ConstructMesh; docs/assets.md "Polygons
+// and triangles") with their Surfaces and decoded textures, lit as retail lights outdoor objects
+// (D3D fixed function: the sun in slot 0 and the quantised world ambient, material emissive =
+// luminosity, NORMALIZENORMALS), texture stage MODULATE, the per-surface blend and alpha-test table
+// of D3DPolyRender::SetSurface, back-face culling with counter-clockwise front faces, radial vertex
+// fog. The terrain renderer calls these in retail's order (SceneDrawList in gl_renderer.hpp).
 #pragma once
 
 #include <cstdint>

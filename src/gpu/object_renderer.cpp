@@ -135,7 +135,8 @@ Status ObjectRenderer::draw(std::span<const ObjectDraw> draws, const Pass& pass)
   const GLint loc_uv = glGetUniformLocation(p, "u_uv_offset");
   const GLint loc_fog = glGetUniformLocation(p, "u_fog");
 
-  // Back faces culled; AC's front faces are counter-clockwise (ac-assets' culling note).
+  // Back faces culled; AC's front faces are counter-clockwise (docs/assets.md "Polygons and
+  // triangles").
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);

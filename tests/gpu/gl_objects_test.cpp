@@ -1,7 +1,8 @@
-// Static objects on the GPU (docs/gpu.md "Objects"): an object's pixels at its vertices match a
-// CPU evaluation of the D3D9 fixed-function formula (d3d_light_vertex with the outdoor light
-// set: the sun in slot 0, the quantised world ambient; retail-behaviour §5.5 item 5, §5.7 item 9)
-// times the surface colour; the alpha list; back-face culling.
+// Static objects on the GPU (docs/gpu.md "Objects"): an object's pixels at its vertices match a CPU
+// evaluation of the D3D9 fixed-function formula (d3d_light_vertex with the outdoor light set: the
+// sun in slot 0, the quantised world ambient; useSunlightSet and
+// RenderDeviceD3D::SetCurrentMaterial; docs/interior.md "Light lists and slots", "Hardware lights
+// and materials") times the surface colour; the alpha list; back-face culling.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// `aclight render --portal` on `aclight synth assets` output (DESIGN.md "Camera and drawing
-// flags"): the sky pass is the default with --portal and fills the sky above the horizon that
+// `aclight render --portal` on `aclight synth assets` output (docs/gpu.md "Command
+// line"): the sky pass is the default with --portal and fills the sky above the horizon that
 // --sky none leaves black; --objects draws the LandBlockInfo's house and trees.
 #include <string>
 

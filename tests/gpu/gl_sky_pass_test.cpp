@@ -1,7 +1,8 @@
-// The sky pass on the GPU (docs/gpu.md "Sky pass"): a sky object on a solid-colour Surface
-// renders the colour of the retail-object formula (retail-behaviour §5.7 item 9 with §5.3–5.4
-// and the GameSky values of §6.2), worked out here by hand; depth test ALWAYS; the after pass
-// drawn after the terrain.
+// The sky pass on the GPU (docs/gpu.md "Sky pass"): a sky object on a solid-colour Surface renders
+// the colour of the retail-object formula (RenderDeviceD3D::SetCurrentMaterial with
+// PrimD3DRender::UpdateLightsInternal and SmartBox::SetWorldAmbientLight, docs/lighting.md
+// "retail-object", and the GameSky::UseTime values, docs/gpu.md "Sky pass"), worked out here by
+// hand; depth test ALWAYS; the after pass drawn after the terrain.
 #include <gtest/gtest.h>
 
 #include "aclight/gl_scene.hpp"
@@ -77,8 +78,8 @@ TEST(GlSkyPass, SolidLuminousSurfaceRendersTheRetailObjectFormula) {
 
 TEST(GlSkyPass, KeyframeLuminosityAndMaxBrightSetTheMaterial) {
   ACLIGHT_REQUIRE_GL(ctx);
-  // A non-luminous white surface; the keyframe gives luminosity 20 and max_bright 50 (§6.2):
-  // Me = 0.2, Md = 0.5, Ma = 1.
+  // A non-luminous white surface; the keyframe gives luminosity 20 and max_bright 50
+  // (GameSky::UseTime): Me = 0.2, Md = 0.5, Ma = 1.
   test::SquareSpec spec;
   spec.color = 0xFFFFFFFFu;
   SkyObjectState sky;

@@ -51,7 +51,7 @@ std::optional<std::pair<int, int>> block_of(float x, float y);
 Result<std::pair<int, int>> parse_size(const std::string& text);
 Result<LightingModel> model_by_name(const std::string& name);
 
-// --portal, --sky and --objects (DESIGN.md "Camera and drawing flags"): the sky pass and the
+// --portal, --sky and --objects (docs/gpu.md "Command line"): the sky pass and the
 // static objects from portal assets.
 struct SceneArgs {
   std::string portal;  // client_portal.dat
