@@ -125,5 +125,23 @@ TEST(GlSkyPass, AfterPassObjectIsDrawnInTheWeatherPass) {
   expect_near_bytes(centre(*img), 151.0 * 128 / 255, 183.0, 195.0 * 64 / 255);
 }
 
+TEST(GlSkyPass, FarPlaneIsFourTimesTheCameras) {
+  ACLIGHT_REQUIRE_GL(ctx);
+  // The camera's far plane is 4000 (Camera::look_at's default, retail's zfar): GameSky::Draw
+  // draws out to 16000, so a square 8000 units away is drawn and one 20000 away is clipped.
+  test::SquareSpec spec;
+  spec.color = 0xFF80FF40u;
+  spec.luminosity = 0.2f;
+  spec.z = 8000.0f;
+  auto near_img = render_sky(*ctx, spec, SkyObjectState{});
+  ASSERT_TRUE(near_img.ok()) << near_img.error().message;
+  expect_near_bytes(centre(*near_img), 151.0 * 128 / 255, 183.0, 195.0 * 64 / 255);
+  spec.z = 20000.0f;
+  spec.half = 20000.0f;
+  auto far_img = render_sky(*ctx, spec, SkyObjectState{});
+  ASSERT_TRUE(far_img.ok()) << far_img.error().message;
+  expect_near_bytes(centre(*far_img), 0.0, 0.0, 0.0);
+}
+
 }  // namespace
 }  // namespace aclight
