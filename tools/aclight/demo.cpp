@@ -2,8 +2,9 @@
 // day into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day,
 // a perspective view at noon, retail beside legacy at dusk, the retail scene (sky pass, objects,
 // LOD window, fog) on the synthetic assets at dawn, noon and dusk, the sky pass from dawn to night,
-// the LOD window from above beside full resolution, the `curves` plot, and the synthetic assets of
-// `synth assets` with a contact sheet of their textures) and prints what it wrote with a short
+// the LOD window from above beside full resolution, the `curves` plot, the synthetic assets of
+// `synth assets` with a contact sheet of their textures, and their dungeon corridor lit by
+// torches, demo_interior.cpp) and prints what it wrote with a short
 // table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
@@ -13,6 +14,7 @@
 
 #include "aclight/load_region.hpp"
 #include "command.hpp"
+#include "demo_interior.hpp"
 #include "render_common.hpp"
 
 namespace aclight::cli {
@@ -22,8 +24,8 @@ struct DemoTime {
   const char* name;
   float t;
 };
-// Day fractions inside the Sunny keyframes (ac-formats §8.2): sunrise glow between 0.21 and
-// 0.27, mid-morning, noon, the evening keyframe at 0.9 approached, and deep night.
+// Day fractions inside the Sunny keyframes (docs/sky.md "The builtin region"): sunrise glow between
+// 0.21 and 0.27, mid-morning, noon, the evening keyframe at 0.9 approached, and deep night.
 constexpr DemoTime kTimes[] = {
     {"dawn", 0.23f}, {"morning", 0.35f}, {"noon", 0.5f}, {"dusk", 0.88f}, {"night", 0.02f}};
 
@@ -289,6 +291,14 @@ int run_demo(const std::string& out_dir) {
   } else {
     std::fprintf(stderr, "aclight demo: curves %s\n",
                  rc < 0 ? "is not built in; skipped" : "failed; skipped");
+  }
+
+  // 4. The dungeon corridor of the synthetic assets lit by torches (demo_interior.cpp).
+  if (have_assets) {
+    if (Status st = demo_interior(assets_dir, out_dir, wrote); !st) {
+      std::fprintf(stderr, "aclight demo: the dungeon corridor failed: %s\n",
+                   st.error().message.c_str());
+    }
   }
 
   std::printf("aclight demo: wrote\n");
