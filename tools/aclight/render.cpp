@@ -31,7 +31,13 @@ struct RenderArgs {
 };
 
 int run(const RenderArgs& a) {
-  if (!a.cell.cell.empty()) return run_render_cell(a.cell, a.camera, a.size, a.output);
+  if (!a.cell.cell.empty()) {
+    // --portal and --objects are registered once (add_scene_options) for both scenes.
+    CellRenderArgs cell = a.cell;
+    cell.portal = a.scene.portal;
+    cell.objects = a.scene.objects_text.empty() ? "on" : a.scene.objects_text;
+    return run_render_cell(cell, a.camera, a.size, a.output);
+  }
   if (a.region.empty() || (a.moment.time.empty() && a.moment.t.empty())) {
     (void)fail("render needs REGION and one of --time, --t (or --cell with --portal, --cell-dat)");
     return 2;
@@ -53,7 +59,10 @@ int run(const RenderArgs& a) {
   if (a.view != "top" && a.view != "perspective")
     return fail("--view: top or perspective, got \"" + a.view + "\"");
   if (a.fog != "on" && a.fog != "off") return fail("--fog: on or off, got \"" + a.fog + "\"");
-  auto sky = sky_mode(a.scene);
+  SceneArgs scene_args = a.scene;
+  if (Status st = resolve_objects(scene_args, /*absent_default=*/false); !st)
+    return fail(st.error());
+  auto sky = sky_mode(scene_args);
   if (!sky) return fail(sky.error());
   if (a.albedo != "palette" && a.albedo != "white")
     return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
@@ -100,7 +109,7 @@ int run(const RenderArgs& a) {
   settings.fog = a.fog == "on";
   settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
   settings.model = *model;
-  auto retail = make_retail_scene(**ctx, a.scene, *sky, a.terrain, *scene);
+  auto retail = make_retail_scene(**ctx, scene_args, *sky, a.terrain, *scene);
   if (!retail) return fail(retail.error());
   if (Status st =
           prepare_scene_frame(retail->get(), *sky, *snapshot, *scene, settings, snapshot->time);

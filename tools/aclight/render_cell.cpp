@@ -15,7 +15,6 @@ namespace aclight::cli {
 
 void add_cell_render_options(CLI::App& app, CellRenderArgs& args) {
   app.add_option("--cell", args.cell, "draw the interior cell 0xXXYYNNNN and what it can see");
-  app.add_option("--portal", args.portal, "client_portal.dat (with --cell)");
   app.add_option("--cell-dat", args.cell_dat, "client_cell_1.dat (with --cell)");
   app.add_option("--ambient", args.ambient,
                  "with --cell: red-only (SetWorldAmbientLight as decompiled), all (every "
@@ -23,8 +22,6 @@ void add_cell_render_options(CLI::App& app, CellRenderArgs& args) {
       ->capture_default_str();
   app.add_option("--player-light", args.player_light,
                  "with --cell: on or off (the player's light 2 above the eye)")
-      ->capture_default_str();
-  app.add_option("--objects", args.objects, "with --cell: on or off (the cells' static objects)")
       ->capture_default_str();
   app.add_option("--walk", args.walk,
                  "with --cell: portals (breadth first through portals), visible (the cell's "

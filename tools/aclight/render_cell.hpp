@@ -24,7 +24,8 @@ struct CellRenderArgs {
   std::string objects = "on";
   std::string walk = "portals";
 };
-// --cell, --portal, --cell-dat, --ambient, --player-light, --objects, --walk.
+// --cell, --cell-dat, --ambient, --player-light, --walk (`render` registers --portal and
+// --objects once for the outdoor scene and the cell: add_scene_options).
 void add_cell_render_options(CLI::App& app, CellRenderArgs& args);
 
 // The default camera of a cell: at the centre of its CellStruct's vertices, looking at the

@@ -199,9 +199,22 @@ void add_scene_options(CLI::App& app, SceneArgs& args) {
                  "retail (the sky pass: the day group's sky objects from --portal; the default "
                  "with --portal), none (retail's black clear, no sky objects; the default "
                  "without), gradient (NON-RETAIL background)");
-  app.add_flag("--objects", args.objects,
-               "draw the landblocks' static objects and buildings (LandBlockInfo records of the "
-               "cell dat: --terrain's, or client_cell_1.dat beside --portal)");
+  app.add_flag("--objects{on}", args.objects_text,
+               "draw the static objects: outdoors the landblocks' objects and buildings "
+               "(LandBlockInfo records of --terrain's cell dat, or client_cell_1.dat beside "
+               "--portal; default off), with --cell the cells' objects (default on); "
+               "--objects=off turns them off");
+}
+
+Status resolve_objects(SceneArgs& args, bool absent_default) {
+  if (args.objects_text.empty()) {
+    args.objects = absent_default;
+    return {};
+  }
+  if (args.objects_text != "on" && args.objects_text != "off")
+    return Error{ErrorCode::kParse, "--objects: on or off, got \"" + args.objects_text + "\""};
+  args.objects = args.objects_text == "on";
+  return {};
 }
 
 Result<SkyMode> sky_mode(const SceneArgs& args) {

@@ -57,8 +57,12 @@ struct SceneArgs {
   std::string portal;  // client_portal.dat
   std::string sky;     // retail | none | gradient; empty: retail with --portal, else none
   bool objects = false;
+  // The --objects flag as given: "" (absent), "on" (`--objects`) or `--objects=on|off`.
+  std::string objects_text;
 };
 void add_scene_options(CLI::App& app, SceneArgs& args);
+// --objects_text into `objects` (absent: `absent_default`); an error unless on or off.
+Status resolve_objects(SceneArgs& args, bool absent_default);
 // The --sky value after its default.
 Result<SkyMode> sky_mode(const SceneArgs& args);
 // The cell dat objects come from: --terrain when it is a dat, else client_cell_1.dat beside
