@@ -23,6 +23,9 @@ void add_cell_render_options(CLI::App& app, CellRenderArgs& args) {
   app.add_option("--player-light", args.player_light,
                  "with --cell: on or off (the player's light 2 above the eye)")
       ->capture_default_str();
+  app.add_option("--cell-objects", args.objects,
+                 "with --cell: on or off (the cells' static objects)")
+      ->capture_default_str();
   app.add_option("--walk", args.walk,
                  "with --cell: portals (breadth first through portals), visible (the cell's "
                  "visible_cells list) or none")
