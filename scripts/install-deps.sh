@@ -15,6 +15,7 @@ packages=(
   glslang-tools                      # glslangValidator checks every shader
   mono-mcs mono-runtime              # the C# binding test (tests/csharp): mcs and mono
   python3                            # the module-graph check and the terrain reference (ctest)
+  libcpp-httplib-dev chromium        # `aclight view` (header-only HTTP server) and its browser test
 )
 
 missing=()

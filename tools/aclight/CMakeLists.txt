@@ -16,3 +16,13 @@ if(TARGET aclight_gl)
   target_compile_definitions(aclight_cli PRIVATE ACLIGHT_HAVE_GL=1)
 endif()
 install(TARGETS aclight_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# `view` (docs/view.md): cpp-httplib (Debian libcpp-httplib-dev: httplib.h and libcpp-httplib,
+# built with the defines its pkg-config file gives) and the page, web/view.html, embedded.
+# view.cpp stays out of the unity batches (httplib.h brings the socket headers and macros).
+if(TARGET aclight_gl)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  target_link_libraries(aclight_cli PRIVATE PkgConfig::HTTPLIB)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/view.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  target_link_libraries(aclight_cli PRIVATE Threads::Threads)
+  aclight_embed(aclight_cli view_html ${PROJECT_SOURCE_DIR}/web/view.html)
+endif()

@@ -2,6 +2,8 @@
 // cairo: ambient level and sun brightness, sun pitch and heading, the fog range, and colour
 // strips of the ambient, sun and fog colours, keyframe positions marked, night hours shaded.
 // Every sample is snapshot_at(region, {t, group}): what a light tick at that t produces.
+#include "curves.hpp"
+
 #include <cairo.h>
 
 #include <algorithm>
@@ -154,28 +156,13 @@ void legend(cairo_t* cr, const Panel& p, const std::vector<std::pair<std::string
   }
 }
 
-int run_curves(const CurvesArgs& args) {
-  Result<Region> region_r = load_region_arg(args.region);
-  if (!region_r) return fail(region_r.error());
-  const Region& region = *region_r;
-  Moment base;
-  if (!args.group.empty()) {
-    MomentArgs ma;
-    ma.t = "0";
-    ma.group = args.group;
-    Result<Moment> m = to_moment(ma);
-    if (!m) return fail_usage(m.error());
-    base.group = m->group;
-  }
-  if (!args.time.empty()) {
-    const std::optional<double> s = parse_double(args.time);
-    if (!s) return fail_usage("--time: '" + args.time + "' is not a finite number");
-    base.server_seconds = *s;
-  }
-  if (args.width < 600 || args.width > 8000) return fail_usage("--width must be in [600, 8000]");
+}  // namespace ACLIGHT_FILE_LOCAL
 
+Result<CurvesPng> curves_png(const Region& region, const Moment& base, int width) {
+  if (width < 600 || width > 8000)
+    return Error{ErrorCode::kBadValue, "--width must be in [600, 8000]"};
   // Layout.
-  const int W = args.width;
+  const int W = width;
   const double left = 112, right = 34;
   const double plot_w = W - left - right;
   const int n = static_cast<int>(plot_w) + 1;
@@ -185,7 +172,7 @@ int run_curves(const CurvesArgs& args) {
     Moment m = base;
     m.t = static_cast<float>(static_cast<double>(i) / (n - 1));
     Result<AtmosphereSnapshot> s = snapshot_at(region, m);
-    if (!s) return fail(s.error());
+    if (!s) return s.error();
     const DayGroup& g = region.sky->day_groups[static_cast<std::size_t>(s->day_group)];
     samples.push_back(Sample{*m.t, std::move(s).value(), sun_angles(g, *m.t)});
   }
@@ -384,12 +371,39 @@ int run_curves(const CurvesArgs& args) {
       &png);
   cairo_surface_destroy(surface);
   if (st != CAIRO_STATUS_SUCCESS) {
-    return fail(
-        Error{ErrorCode::kIo, args.output + ": cannot write PNG: " + cairo_status_to_string(st)});
+    return Error{ErrorCode::kIo, std::string("cannot encode PNG: ") + cairo_status_to_string(st)};
   }
-  if (Status written = write_file_atomic(args.output, png); !written) return fail(written.error());
-  std::cerr << "wrote " << args.output << " (" << W << "x" << H << ", day group " << group_index
-            << " \"" << group.name << "\")\n";
+  return CurvesPng{std::move(png), W, H, group_index, group.name};
+}
+
+inline namespace ACLIGHT_FILE_LOCAL {
+
+int run_curves(const CurvesArgs& args) {
+  Result<Region> region_r = load_region_arg(args.region);
+  if (!region_r) return fail(region_r.error());
+  const Region& region = *region_r;
+  Moment base;
+  if (!args.group.empty()) {
+    MomentArgs ma;
+    ma.t = "0";
+    ma.group = args.group;
+    Result<Moment> m = to_moment(ma);
+    if (!m) return fail_usage(m.error());
+    base.group = m->group;
+  }
+  if (!args.time.empty()) {
+    const std::optional<double> s = parse_double(args.time);
+    if (!s) return fail_usage("--time: '" + args.time + "' is not a finite number");
+    base.server_seconds = *s;
+  }
+  if (args.width < 600 || args.width > 8000) return fail_usage("--width must be in [600, 8000]");
+
+  Result<CurvesPng> png = curves_png(region, base, args.width);
+  if (!png) return fail(png.error());
+  if (Status written = write_file_atomic(args.output, png->bytes); !written)
+    return fail(written.error());
+  std::cerr << "wrote " << args.output << " (" << png->width << "x" << png->height << ", day group "
+            << png->day_group << " \"" << png->day_group_name << "\")\n";
   return 0;
 }
 

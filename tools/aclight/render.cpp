@@ -9,111 +9,26 @@
 #include "command.hpp"
 #include "moment.hpp"
 #include "render_common.hpp"
+#include "render_frame.hpp"
 
 namespace aclight::cli {
 inline namespace ACLIGHT_FILE_LOCAL {
 
-struct RenderArgs {
+// FrameParams (render_frame.hpp) holds the options; the image comes from render_frame, which
+// `view` serves too.
+struct RenderArgs : FrameParams {
   std::string region;
-  TerrainArgs terrain;
-  std::string view = "top";
-  std::string size;
-  MomentArgs moment;
-  std::string model = "retail-terrain";
-  std::string compare;
-  std::string albedo = "palette";
-  CameraArgs camera;
-  std::string fog = "on";
-  std::string sky = "none";
   std::string output;
 };
 
 int run(const RenderArgs& a) {
   auto region = load_region(a.region);
   if (!region) return fail(region.error());
-  auto moment = to_moment(a.moment);
-  if (!moment) return fail(moment.error());
-  auto snapshot = snapshot_at(*region, *moment);
-  if (!snapshot) return fail(snapshot.error());
-  auto model = model_by_name(a.model);
-  if (!model) return fail(model.error());
-  std::optional<LightingModel> second;
-  if (!a.compare.empty()) {
-    auto m = model_by_name(a.compare);
-    if (!m) return fail(m.error());
-    second = *m;
-  }
-  if (a.view != "top" && a.view != "perspective")
-    return fail("--view: top or perspective, got \"" + a.view + "\"");
-  if (a.fog != "on" && a.fog != "off") return fail("--fog: on or off, got \"" + a.fog + "\"");
-  if (a.sky == "retail") {
-    return fail(
-        "--sky retail: the sky pass (sky objects from portal assets) is not drawn yet; use none "
-        "(retail's black clear) or gradient (non-retail)");
-  }
-  if (a.sky != "none" && a.sky != "gradient")
-    return fail("--sky: retail, none or gradient, got \"" + a.sky + "\"");
-  if (a.albedo != "palette" && a.albedo != "white")
-    return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
-  const bool top = a.view == "top" && a.camera.eye.empty();
-  std::pair<int, int> size = top ? std::make_pair(768, 768) : std::make_pair(1280, 720);
-  if (!a.size.empty()) {
-    auto s = parse_size(a.size);
-    if (!s) return fail(s.error());
-    size = *s;
-  }
-  std::optional<std::pair<int, int>> viewer;
-  if (auto eye = eye_point(a.camera)) {
-    viewer = block_of(eye->x, eye->y);
-    if (!viewer && a.terrain.lod == "retail")
-      return fail("--lod retail: the --eye point lies outside the 255 x 255 landblock grid");
-  }
-  if (!viewer && a.view == "perspective" && a.terrain.lod == "retail") {
-    // The rings centre on the viewer: the block under perspective_view's eye, found from the
-    // full-resolution scene (the camera depends only on its extent).
-    TerrainArgs full = a.terrain;
-    full.lod = "full";
-    auto probe = load_terrain_scene(*region, full);
-    if (!probe) return fail(probe.error());
-    const Camera c = Camera::perspective_view(*probe, float(size.first) / float(size.second));
-    viewer = block_of(probe->origin_x + c.eye.x, probe->origin_y + c.eye.y);
-  }
-  auto scene = load_terrain_scene(*region, a.terrain, viewer);
-  if (!scene) return fail(scene.error());
-  auto ctx = GlContext::create();
-  if (!ctx) return fail(ctx.error());
-
-  TerrainRenderSettings settings;
-  settings.width = size.first;
-  settings.height = size.second;
-  const float aspect = float(size.first) / float(size.second);
-  auto camera = make_camera(a.camera, *scene, aspect);
-  if (!camera) return fail(camera.error());
-  if (*camera) {
-    settings.camera = **camera;
-  } else {
-    settings.camera =
-        a.view == "top" ? Camera::top(*scene) : Camera::perspective_view(*scene, aspect);
-  }
-  settings.fog = a.fog == "on";
-  settings.sky = a.sky == "gradient" ? SkyMode::kGradient : SkyMode::kNone;
-  settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
-  settings.model = *model;
-  auto renderer = TerrainRenderer::create(**ctx, *scene, size.first, size.second);
-  if (!renderer) return fail(renderer.error());
-  if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());
-  RgbaImage image = (*renderer)->read_image();
-  if (second) {
-    settings.model = *second;
-    if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());
-    char title[160];
-    std::snprintf(title, sizeof title, "%s  t = %.4f  day group %d (%s)", region->name.c_str(),
-                  static_cast<double>(snapshot->t), snapshot->day_group,
-                  snapshot->day_group_name.c_str());
-    image = compose_sheet({{image, (*renderer)->read_image()}}, {}, {a.model, a.compare}, title);
-  }
-  if (Status st = write_png_rgba(a.output, image); !st) return fail(st.error());
-  std::printf("wrote %s (%dx%d)\n", a.output.c_str(), image.width, image.height);
+  FrameSession session;
+  auto image = render_frame(*region, a, session);
+  if (!image) return fail(image.error());
+  if (Status st = write_png_rgba(a.output, *image); !st) return fail(st.error());
+  std::printf("wrote %s (%dx%d)\n", a.output.c_str(), image->width, image->height);
   return 0;
 }
 

@@ -1,0 +1,130 @@
+// render_frame: `render`'s parameters to its image (see render_frame.hpp).
+#ifdef ACLIGHT_HAVE_GL
+
+#include "render_frame.hpp"
+
+#include <cstdio>
+#include <optional>
+
+#include "aclight/sky.hpp"
+
+namespace aclight::cli {
+
+struct FrameSession::Cache {
+  std::string key;  // terrain options, viewer block and size the scene and renderer were made for
+  TerrainScene scene;
+  std::unique_ptr<TerrainRenderer> renderer;
+};
+
+FrameSession::FrameSession() = default;
+FrameSession::~FrameSession() {
+  cache_.reset();  // the renderer's GL objects go before the context
+  context_.reset();
+}
+
+inline namespace ACLIGHT_FILE_LOCAL {
+
+Error bad(const std::string& message) {
+  return Error{ErrorCode::kBadValue, message};
+}
+
+std::string cache_key(const TerrainArgs& t, std::optional<std::pair<int, int>> viewer,
+                      std::pair<int, int> size) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "|%d|%d,%d|%dx%d", t.blocks, viewer ? viewer->first : -1,
+                viewer ? viewer->second : -1, size.first, size.second);
+  return t.terrain + "|" + t.block + "|" + t.lod + buf;
+}
+
+}  // namespace ACLIGHT_FILE_LOCAL
+
+Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, FrameSession& session) {
+  ACLIGHT_TRY_ASSIGN(Moment moment, to_moment(a.moment));
+  ACLIGHT_TRY_ASSIGN(AtmosphereSnapshot snapshot, snapshot_at(region, moment));
+  ACLIGHT_TRY_ASSIGN(LightingModel model, model_by_name(a.model));
+  std::optional<LightingModel> second;
+  if (!a.compare.empty()) {
+    ACLIGHT_TRY_ASSIGN(LightingModel m, model_by_name(a.compare));
+    second = m;
+  }
+  if (a.view != "top" && a.view != "perspective")
+    return bad("--view: top or perspective, got \"" + a.view + "\"");
+  if (a.fog != "on" && a.fog != "off") return bad("--fog: on or off, got \"" + a.fog + "\"");
+  if (a.sky == "retail") {
+    return bad(
+        "--sky retail: the sky pass (sky objects from portal assets) is not drawn yet; use none "
+        "(retail's black clear) or gradient (non-retail)");
+  }
+  if (a.sky != "none" && a.sky != "gradient")
+    return bad("--sky: retail, none or gradient, got \"" + a.sky + "\"");
+  if (a.albedo != "palette" && a.albedo != "white")
+    return bad("--albedo: palette or white, got \"" + a.albedo + "\"");
+  const bool top = a.view == "top" && a.camera.eye.empty();
+  std::pair<int, int> size = top ? std::make_pair(768, 768) : std::make_pair(1280, 720);
+  if (!a.size.empty()) {
+    ACLIGHT_TRY_ASSIGN(size, parse_size(a.size));
+  }
+  std::optional<std::pair<int, int>> viewer;
+  if (auto eye = eye_point(a.camera)) {
+    viewer = block_of(eye->x, eye->y);
+    if (!viewer && a.terrain.lod == "retail")
+      return bad("--lod retail: the --eye point lies outside the 255 x 255 landblock grid");
+  }
+  if (!viewer && a.view == "perspective" && a.terrain.lod == "retail") {
+    // The rings centre on the viewer: the block under perspective_view's eye, found from the
+    // full-resolution scene (the camera depends only on its extent).
+    TerrainArgs full = a.terrain;
+    full.lod = "full";
+    ACLIGHT_TRY_ASSIGN(TerrainScene probe, load_terrain_scene(region, full));
+    const Camera c = Camera::perspective_view(probe, float(size.first) / float(size.second));
+    viewer = block_of(probe.origin_x + c.eye.x, probe.origin_y + c.eye.y);
+  }
+  const std::string key = cache_key(a.terrain, viewer, size);
+  if (!session.cache_ || session.cache_->key != key) {
+    session.cache_.reset();
+    ACLIGHT_TRY_ASSIGN(TerrainScene scene, load_terrain_scene(region, a.terrain, viewer));
+    if (!session.context_) {
+      ACLIGHT_TRY_ASSIGN(session.context_, GlContext::create());
+    }
+    auto cache = std::make_unique<FrameSession::Cache>();
+    cache->key = key;
+    cache->scene = std::move(scene);
+    ACLIGHT_TRY_ASSIGN(cache->renderer, TerrainRenderer::create(*session.context_, cache->scene,
+                                                                size.first, size.second));
+    session.cache_ = std::move(cache);
+  }
+  const TerrainScene& scene = session.cache_->scene;
+  TerrainRenderer& renderer = *session.cache_->renderer;
+
+  TerrainRenderSettings settings;
+  settings.width = size.first;
+  settings.height = size.second;
+  const float aspect = float(size.first) / float(size.second);
+  ACLIGHT_TRY_ASSIGN(std::optional<Camera> camera, make_camera(a.camera, scene, aspect));
+  if (camera) {
+    settings.camera = *camera;
+  } else {
+    settings.camera =
+        a.view == "top" ? Camera::top(scene) : Camera::perspective_view(scene, aspect);
+  }
+  settings.fog = a.fog == "on";
+  settings.sky = a.sky == "gradient" ? SkyMode::kGradient : SkyMode::kNone;
+  settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
+  settings.model = model;
+  ACLIGHT_TRY(renderer.draw(snapshot, settings));
+  RgbaImage image = renderer.read_image();
+  if (second) {
+    settings.model = *second;
+    ACLIGHT_TRY(renderer.draw(snapshot, settings));
+    char title[160];
+    std::snprintf(title, sizeof title, "%s  t = %.4f  day group %d (%s)", region.name.c_str(),
+                  static_cast<double>(snapshot.t), snapshot.day_group,
+                  snapshot.day_group_name.c_str());
+    image = compose_sheet({{image, renderer.read_image()}}, {}, {a.model, a.compare}, title);
+  }
+  return image;
+}
+
+}  // namespace aclight::cli
+
+#endif  // ACLIGHT_HAVE_GL

@@ -1,0 +1,59 @@
+// The parameters → settings → image path of `aclight render` (DESIGN.md "Command line"), shared
+// by `render` (one frame to a file) and `view` (frames served over HTTP, docs/view.md), so that a
+// frame `/frame` serves has exactly the pixels `render` writes for the same parameters.
+#pragma once
+
+#ifdef ACLIGHT_HAVE_GL
+
+#include <memory>
+#include <string>
+
+#include "aclight/gl.hpp"
+#include "aclight/image.hpp"
+#include "aclight/region.hpp"
+#include "aclight/result.hpp"
+#include "moment.hpp"
+#include "render_common.hpp"
+
+namespace aclight::cli {
+
+// `render`'s options, as typed (everything but REGION and -o).
+struct FrameParams {
+  TerrainArgs terrain;
+  std::string view = "top";
+  std::string size;  // "WxH"; empty: 768x768 for the top view, 1280x720 otherwise
+  MomentArgs moment;
+  std::string model = "retail-terrain";
+  std::string compare;  // a second model drawn beside the first; empty: none
+  std::string albedo = "palette";
+  CameraArgs camera;
+  std::string fog = "on";
+  std::string sky = "none";
+};
+
+// One GL context, created on first use on the calling thread and kept for every later frame
+// (all calls must come from that thread), and the last scene uploaded with its renderer, reused
+// while the terrain, viewer block and size stay the same.
+class FrameSession {
+ public:
+  FrameSession();
+  ~FrameSession();
+  FrameSession(const FrameSession&) = delete;
+  FrameSession& operator=(const FrameSession&) = delete;
+  struct Cache;
+
+ private:
+  friend Result<RgbaImage> render_frame(const Region&, const FrameParams&, FrameSession&);
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<Cache> cache_;
+};
+
+// The image `render` writes: the frame lit at the moment, or with `compare` the two frames side by
+// side under their model names and a title. Errors: a bad parameter (kParse/kBadValue, naming
+// the option), a terrain that cannot load, a GL failure (kGl).
+Result<RgbaImage> render_frame(const Region& region, const FrameParams& params,
+                               FrameSession& session);
+
+}  // namespace aclight::cli
+
+#endif  // ACLIGHT_HAVE_GL
