@@ -64,6 +64,11 @@ nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a) {
   j["terrains"] = a.cell.empty() ? nlohmann::ordered_json::array({"builtin", "flat"})
                                  : nlohmann::ordered_json::array({"builtin", "flat", "cell"});
   j["day_length"] = region.game_time.day_length;
+  nlohmann::ordered_json hours = nlohmann::ordered_json::array();
+  for (const TimeOfDay& h : region.game_time.times_of_day)
+    hours.push_back(
+        {{"start", json_float(h.start)}, {"is_night", h.is_night != 0}, {"name", h.name}});
+  j["times_of_day"] = std::move(hours);
   j["portal"] = a.portal;
   j["cell"] = a.cell;
   return j;
