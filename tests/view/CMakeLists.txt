@@ -7,3 +7,16 @@ add_test(NAME view_endpoints
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view_endpoints_test.py
           $<TARGET_FILE:aclight_cli> ${CMAKE_CURRENT_BINARY_DIR}/endpoints)
 set_tests_properties(view_endpoints PROPERTIES TIMEOUT 300)
+# The browser test: Debian's chromium (scripts/install-deps.sh). Registered even when it is
+# missing, and then failing saying so, so that a missing install step cannot pass unseen. The
+# screenshot goes to the build tree; docs/images/view.png is a copy of one.
+find_program(ACLIGHT_CHROMIUM NAMES chromium chromium-browser)
+if(NOT ACLIGHT_CHROMIUM)
+  message(WARNING "chromium not found: the view_browser test will fail (run scripts/install-deps.sh)")
+  set(ACLIGHT_CHROMIUM chromium-not-found)
+endif()
+add_test(NAME view_browser
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view_browser_test.py
+          $<TARGET_FILE:aclight_cli> ${ACLIGHT_CHROMIUM} ${CMAKE_CURRENT_BINARY_DIR}/browser
+          ${CMAKE_CURRENT_BINARY_DIR}/view.png)
+set_tests_properties(view_browser PROPERTIES TIMEOUT 300)

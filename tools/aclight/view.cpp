@@ -64,6 +64,7 @@ nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a) {
   j["terrains"] = a.cell.empty() ? nlohmann::ordered_json::array({"builtin", "flat"})
                                  : nlohmann::ordered_json::array({"builtin", "flat", "cell"});
   j["day_length"] = region.game_time.day_length;
+  j["zero_time_of_year"] = region.game_time.zero_time_of_year;
   nlohmann::ordered_json hours = nlohmann::ordered_json::array();
   for (const TimeOfDay& h : region.game_time.times_of_day)
     hours.push_back(
