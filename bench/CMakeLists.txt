@@ -11,3 +11,13 @@ if(TARGET bench_gpu AND TARGET aclight_gl)
   target_link_libraries(bench_gpu PRIVATE aclight_gl)
   target_compile_definitions(bench_gpu PRIVATE ACLIGHT_HAVE_GL=1)
 endif()
+# bench_view times the function `aclight view` serves /frame with (tools/aclight/render_frame.cpp
+# and the CLI helpers it uses, compiled in).
+if(TARGET bench_view AND TARGET aclight_gl)
+  set(tools ${PROJECT_SOURCE_DIR}/tools/aclight)
+  target_sources(bench_view PRIVATE ${tools}/render_frame.cpp ${tools}/render_common.cpp
+                                    ${tools}/moment.cpp ${tools}/view_png.cpp)
+  target_include_directories(bench_view PRIVATE ${tools})
+  target_link_libraries(bench_view PRIVATE aclight_gl ZLIB::ZLIB)
+  target_compile_definitions(bench_view PRIVATE ACLIGHT_HAVE_GL=1)
+endif()

@@ -1,5 +1,5 @@
 """The endpoints of `aclight view` (docs/view.md) against the commands they stand for: /frame
-bytes == the PNG `aclight render` writes for the same parameters, /sky == `aclight sky --json`,
+pixels == those of the PNG `aclight render` writes for the same parameters, /sky == `aclight sky --json`,
 /curves == `aclight curves -o`; bad parameters are 400 with a message and the server lives on;
 SIGTERM stops it cleanly. Usage: view_endpoints_test.py ACLIGHT TMPDIR"""
 import os
@@ -7,6 +7,7 @@ import subprocess
 import sys
 import urllib.parse
 
+from png_pixels import png_pixels
 from view_server import ViewServer
 
 cli, tmp = sys.argv[1], sys.argv[2]
@@ -26,7 +27,7 @@ def run(*args):
 
 server = ViewServer(cli)
 try:
-    # /frame: the same pixels as render (both encode with encode_png_rgba: the same bytes).
+    # /frame: the same pixels as render (encoded for speed, so not the same bytes).
     frames = [
         {"t": "0.5"},
         {"t": "0.25", "group": "3", "view": "perspective", "size": "320x200"},
@@ -45,7 +46,7 @@ try:
         run(*args)
         with open(out, "rb") as f:
             expected = f.read()
-        check(status == 200 and ctype == "image/png" and body == expected,
+        check(status == 200 and ctype == "image/png" and png_pixels(body) == png_pixels(expected),
               "/frame %s == render %s" % (q, " ".join(args[3:])))
     # /sky: sky --json, for a day fraction with a group and for a server time.
     for q in [{"t": "0.5"}, {"t": "0.1", "group": "2"}, {"time": "7620.25"}]:

@@ -23,6 +23,6 @@ if(TARGET aclight_gl)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
   target_link_libraries(aclight_cli PRIVATE PkgConfig::HTTPLIB)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/view.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-  target_link_libraries(aclight_cli PRIVATE Threads::Threads)
+  target_link_libraries(aclight_cli PRIVATE Threads::Threads ZLIB::ZLIB)  # view_png.cpp
   aclight_embed(aclight_cli view_html ${PROJECT_SOURCE_DIR}/web/view.html)
 endif()

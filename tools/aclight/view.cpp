@@ -18,6 +18,7 @@
 #include "command.hpp"
 #include "curves.hpp"
 #include "sky_json.hpp"
+#include "view_png.hpp"
 #include "view_query.hpp"
 #include "view_worker.hpp"
 
@@ -128,7 +129,7 @@ int run(const ViewArgs& a) {
     if (!params) return send_error(res, 400, params.error());
     auto png = worker.run([&](FrameSession& session) -> Result<std::vector<std::uint8_t>> {
       ACLIGHT_TRY_ASSIGN(RgbaImage image, render_frame(region, *params, session));
-      return encode_png_rgba(image);
+      return encode_png_fast(image);
     });
     if (!png)
       return send_error(res, 503, Error{ErrorCode::kUnsupported, "busy: too many frames queued"});
