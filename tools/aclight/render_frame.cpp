@@ -16,6 +16,13 @@ struct FrameSession::Cache {
   std::unique_ptr<TerrainRenderer> renderer;
 };
 
+// The perspective view's viewer block, found from the full-resolution scene, for the terrain
+// options and size it was found for.
+struct FrameSession::Probe {
+  std::string key;
+  std::optional<std::pair<int, int>> viewer;
+};
+
 FrameSession::FrameSession() = default;
 FrameSession::~FrameSession() {
   cache_.reset();  // the renderer's GL objects go before the context
@@ -75,9 +82,15 @@ Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, Frame
     // full-resolution scene (the camera depends only on its extent).
     TerrainArgs full = a.terrain;
     full.lod = "full";
-    ACLIGHT_TRY_ASSIGN(TerrainScene probe, load_terrain_scene(region, full));
-    const Camera c = Camera::perspective_view(probe, float(size.first) / float(size.second));
-    viewer = block_of(probe.origin_x + c.eye.x, probe.origin_y + c.eye.y);
+    const std::string probe_key = cache_key(full, std::nullopt, size);
+    if (!session.probe_ || session.probe_->key != probe_key) {
+      session.probe_.reset();
+      ACLIGHT_TRY_ASSIGN(TerrainScene probe, load_terrain_scene(region, full));
+      const Camera c = Camera::perspective_view(probe, float(size.first) / float(size.second));
+      session.probe_ = std::make_unique<FrameSession::Probe>(FrameSession::Probe{
+          probe_key, block_of(probe.origin_x + c.eye.x, probe.origin_y + c.eye.y)});
+    }
+    viewer = session.probe_->viewer;
   }
   const std::string key = cache_key(a.terrain, viewer, size);
   if (!session.cache_ || session.cache_->key != key) {

@@ -33,7 +33,8 @@ struct FrameParams {
 
 // One GL context, created on first use on the calling thread and kept for every later frame
 // (all calls must come from that thread), and the last scene uploaded with its renderer, reused
-// while the terrain, viewer block and size stay the same.
+// while the terrain, viewer block and size stay the same (and the perspective view's viewer
+// block, found once for the terrain and size).
 class FrameSession {
  public:
   FrameSession();
@@ -41,11 +42,13 @@ class FrameSession {
   FrameSession(const FrameSession&) = delete;
   FrameSession& operator=(const FrameSession&) = delete;
   struct Cache;
+  struct Probe;
 
  private:
   friend Result<RgbaImage> render_frame(const Region&, const FrameParams&, FrameSession&);
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Cache> cache_;
+  std::unique_ptr<Probe> probe_;
 };
 
 // The image `render` writes: the frame lit at the moment, or with `compare` the two frames side by
