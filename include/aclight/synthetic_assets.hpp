@@ -121,20 +121,29 @@ ACLIGHT_API void add_synthetic_dungeon(DatWriter& portal, DatWriter& cell,
 ACLIGHT_API Status add_synthetic_landscape(DatWriter& cell, const Region& region,
                                            const SyntheticAssetsOptions& options = {});
 
+// Terrain textures, alpha maps and road maps (portal): every record of
+// synthetic_terrain_texture_records(region's TexMerge, its terrain types) (ids 0x05F0xxxx and
+// 0x06F0xxxx, aclight/synthetic_terrain_textures.hpp), so the landscape can be textured from the
+// portal dat alone (docs/terrain-texture.md "Synthetic textures"). Adds nothing when the region
+// has no terrain part.
+ACLIGHT_API void add_synthetic_terrain_textures(DatWriter& portal, const Region& region,
+                                                const SyntheticAssetsOptions& options = {});
+
 // DatWriterOptions of an end-of-retail portal (block size 1024, data set 1) and cell (256, 2) dat.
 ACLIGHT_API DatWriterOptions synthetic_portal_dat_options();
 ACLIGHT_API DatWriterOptions synthetic_cell_dat_options();
 
-// The two dats in memory: the portal dat (textures, sky, objects, the dungeon's Environment and
-// synthetic_sky_region(region)) and the cell dat (landscape, LandBlockInfos, EnvCells).
+// The two dats in memory: the portal dat (textures, terrain textures, sky, objects, the dungeon's
+// Environment and synthetic_sky_region(region)) and the cell dat (landscape, LandBlockInfos,
+// EnvCells).
 struct SyntheticAssetDats {
   std::vector<std::uint8_t> portal, cell;
 };
 ACLIGHT_API Result<SyntheticAssetDats> build_synthetic_assets(
     const Region& region, const SyntheticAssetsOptions& options = {});
 
-// Writes DIR/client_portal.dat (textures, sky, objects, the dungeon's Environment and
-// synthetic_sky_region(region)) and DIR/client_cell_1.dat, creating DIR if needed.
+// Writes DIR/client_portal.dat (textures, terrain textures, sky, objects, the dungeon's Environment
+// and synthetic_sky_region(region)) and DIR/client_cell_1.dat, creating DIR if needed.
 ACLIGHT_API Status write_synthetic_assets(const std::string& dir, const Region& region,
                                           const SyntheticAssetsOptions& options = {});
 

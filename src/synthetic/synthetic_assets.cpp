@@ -12,6 +12,7 @@
 #include "aclight/file_io.hpp"
 #include "aclight/landblock_info.hpp"
 #include "aclight/record_id.hpp"
+#include "aclight/synthetic_terrain_textures.hpp"
 #include "synthetic/asset_builder.hpp"
 
 namespace aclight {
@@ -53,6 +54,15 @@ DatWriterOptions synthetic_cell_dat_options() {
   o.data_subset = 1;
   o.engine_version = 22;
   return o;
+}
+
+void add_synthetic_terrain_textures(DatWriter& portal, const Region& region,
+                                    const SyntheticAssetsOptions& options) {
+  if (!region.terrain) return;
+  for (DatWriteRecord& r : synthetic_terrain_texture_records(region.terrain->land_surf.tex_merge,
+                                                             region.terrain->terrain_types)) {
+    synthetic::add_record(portal, r.id, std::move(r.bytes), options);
+  }
 }
 
 Status add_synthetic_landscape(DatWriter& cell, const Region& region,
@@ -99,6 +109,7 @@ Result<SyntheticAssetDats> build_synthetic_assets(const Region& region,
   DatWriter portal(synthetic_portal_dat_options());
   DatWriter cell(synthetic_cell_dat_options());
   add_synthetic_textures(portal, options);
+  add_synthetic_terrain_textures(portal, region, options);
   add_synthetic_sky(portal, options);
   add_synthetic_objects(portal, options);
   add_synthetic_dungeon(portal, cell, options);

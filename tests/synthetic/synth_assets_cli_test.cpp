@@ -115,7 +115,7 @@ TEST_F(SynthAssetsCli, ShowPrintsEveryRecordWithTheContractKeys) {
           EXPECT_EQ(j["colors"].size(), 256u);
           break;
         case AssetType::kSurfaceTexture:
-          EXPECT_EQ(j["levels"], Json::array({format_record_id(0x06000000u | (id & 0xFFFF))}));
+          EXPECT_EQ(j["levels"], Json::array({format_record_id(0x06000000u | (id & 0x00FFFFFF))}));
           break;
         case AssetType::kRenderSurface: {
           const RenderSurface rs = *decode_render_surface(bytes);
@@ -205,12 +205,14 @@ TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
       ASSERT_EQ(r.exit_code, 0) << format_record_id(id) << ": " << r.err;
       auto img = read_png_rgba(png);
       ASSERT_TRUE(img.ok()) << format_record_id(id);
-      const std::uint32_t tex = id & 0xFFFF;
+      const std::uint32_t tex = id & 0x00FFFFFFu;  // 0x0000A0nn, or 0x00F0nnnn (terrain)
       if (id == kSynthSurfaceTorchHandle || id == kSynthSurfacePortal) {
         EXPECT_EQ(img->width, 16);  // a solid colour's swatch, filled to 16 × 16 by extract
         EXPECT_EQ(img->rgba[3], 255);
       } else {
-        auto rs = decode_render_surface(*file->read(synth_render_surface(tex)));
+        auto bytes = file->read(synth_render_surface(tex));
+        ASSERT_TRUE(bytes.ok()) << format_record_id(id);
+        auto rs = decode_render_surface(*bytes);
         ASSERT_TRUE(rs.ok());
         EXPECT_EQ(img->width, static_cast<int>(rs->width)) << format_record_id(id);
         EXPECT_EQ(img->height, static_cast<int>(rs->height)) << format_record_id(id);
@@ -218,7 +220,8 @@ TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
       ++count;
     }
   }
-  EXPECT_EQ(count, 17u + 17u + 19u);
+  // The 17 asset textures and the 41 terrain images (aclight/synthetic_assets.hpp).
+  EXPECT_EQ(count, 58u + 58u + 19u);
   // The green moon's P8 texel (0, 0) is index 0: transparent through its clipmap Surface, palette
   // entry 0 with the alpha forced to 255 as a bare RenderSurface.
   const std::string png = dir_.file("moon.png");
@@ -244,7 +247,9 @@ TEST_F(SynthAssetsCli, EveryRecordExtractsItsBytes) {
 TEST_F(SynthAssetsCli, ContactSheetHoldsEveryTexture) {
   const CliRun r = run(dir_, "extract " + portal_ + " --contact-sheet " + dir_.file("sheet.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("17 textures"), std::string::npos) << r.err;
+  // 17 asset textures and 41 terrain images (their SurfaceTextures; the RenderSurfaces behind
+  // them are not counted twice).
+  EXPECT_NE(r.err.find("58 textures"), std::string::npos) << r.err;
 }
 
 TEST_F(SynthAssetsCli, CompressedOutputReadsTheSameAndBadDirectoriesFail) {

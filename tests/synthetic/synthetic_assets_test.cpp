@@ -18,7 +18,10 @@
 #include "aclight/env_cell.hpp"
 #include "aclight/environment.hpp"
 #include "aclight/gfxobj.hpp"
+#include "aclight/landblock.hpp"
 #include "aclight/landblock_info.hpp"
+#include "aclight/landtex.hpp"
+#include "aclight/landtex_merge.hpp"
 #include "aclight/load_region.hpp"
 #include "aclight/setup.hpp"
 #include "aclight/surface.hpp"
@@ -118,10 +121,12 @@ TEST_F(SyntheticAssets, EveryTypeIsPresentWithTheDocumentedCounts) {
     for (const DatEntry& e : entries) ++count[asset_type_of(e.id, kind)];
   }
   // 17 textures × (RenderSurface, SurfaceTexture, Surface) + 2 solid Surfaces; 7 sky meshes +
-  // trunk, low trunk, crown, house, torch; stars, tree, house and torch Setups.
+  // trunk, low trunk, crown, house, torch; stars, tree, house and torch Setups. The builtin
+  // region's TexMerge adds 41 terrain images × (RenderSurface, SurfaceTexture), no Surface: 33
+  // TMTerrainDescs (types 0..32, each its own tex_gid), 4 corner maps, 1 side map, 3 road maps.
   EXPECT_EQ(count[AssetType::kPalette], 1);
-  EXPECT_EQ(count[AssetType::kRenderSurface], 17);
-  EXPECT_EQ(count[AssetType::kSurfaceTexture], 17);
+  EXPECT_EQ(count[AssetType::kRenderSurface], 17 + 41);
+  EXPECT_EQ(count[AssetType::kSurfaceTexture], 17 + 41);
   EXPECT_EQ(count[AssetType::kSurface], 19);
   EXPECT_EQ(count[AssetType::kGfxObj], 12);
   EXPECT_EQ(count[AssetType::kGfxObjDegrade], 1);
@@ -578,6 +583,70 @@ TEST_F(SyntheticAssets, TexturesHaveTheirDocumentedFormatsAndSizes) {
   EXPECT_EQ(palette->colors[1], 0xFF108840u);    // (16, 136, 64)
   EXPECT_EQ(palette->colors[16], 0xFF802820u);   // (128, 40, 32)
   EXPECT_EQ(palette->colors[200], 0xFFC8C8C8u);  // grey 200
+}
+
+// The terrain images: base textures base_tex_size / tex_tiling = 256 / 2 = 128 texels square in
+// A8R8G8B8, alpha maps base_tex_size / 2 = 128 square in CUSTOM_LSCAPE_ALPHA (docs/
+// terrain-texture.md "Synthetic textures"), each SurfaceTexture 0x05F0xxxx naming 0x06F0xxxx.
+TEST_F(SyntheticAssets, TerrainTexturesHaveTheirDocumentedFormatsAndSizes) {
+  const TexMerge& m = builtin_region().terrain->land_surf.tex_merge;
+  ASSERT_EQ(m.base_tex_size, 256u);
+  std::vector<std::pair<std::uint32_t, PixelFormat>> want;
+  for (const TMTerrainDesc& d : m.terrain_desc)
+    want.push_back({d.tex.tex_gid, PixelFormat::kA8R8G8B8});
+  for (const auto& a : m.corner_terrain_maps)
+    want.push_back({a.texture_id, PixelFormat::kCustomLscapeAlpha});
+  for (const auto& a : m.side_terrain_maps)
+    want.push_back({a.texture_id, PixelFormat::kCustomLscapeAlpha});
+  for (const auto& a : m.road_maps) want.push_back({a.texture_id, PixelFormat::kCustomLscapeAlpha});
+  ASSERT_EQ(want.size(), 41u);
+  for (const auto& [tex, format] : want) {
+    EXPECT_EQ(tex & 0xFFFF0000u, 0x05F00000u) << format_record_id(tex);
+    auto st = decode_surface_texture(read(*portal_, tex));
+    ASSERT_TRUE(st.ok()) << format_record_id(tex);
+    const std::uint32_t rs_id = 0x06000000u | (tex & 0x00FFFFFFu);
+    EXPECT_EQ(st->levels, std::vector<std::uint32_t>{rs_id});
+    auto rs = decode_render_surface(read(*portal_, rs_id));
+    ASSERT_TRUE(rs.ok()) << format_record_id(rs_id);
+    EXPECT_EQ(rs->format, format) << format_record_id(rs_id);
+    EXPECT_EQ(rs->width, 128u);
+    EXPECT_EQ(rs->height, 128u);
+  }
+}
+
+// Every cell of the builtin landscape merges from the portal dat alone, strictly (no layer
+// skipped for a missing image), and both kinds of cell occur: uniform and blended.
+TEST_F(SyntheticAssets, BuiltinLandscapeIsTexturedFromThePortalDat) {
+  const TexMerge& m = builtin_region().terrain->land_surf.tex_merge;
+  MergeOptions o;
+  o.strict = true;
+  TexMerger merger(m, std::make_shared<DatTerrainImages>(RecordReader([](std::uint32_t id) {
+                     return portal_->read(id);
+                   })),
+                   o);
+  std::set<std::uint32_t> codes;
+  const TerrainArea area = builtin_terrain_area();
+  for (int x = area.block_x; x < area.block_x + area.blocks; ++x) {
+    for (int y = area.block_y; y < area.block_y + area.blocks; ++y) {
+      const std::uint32_t id =
+          (static_cast<std::uint32_t>(x) << 24) | (static_cast<std::uint32_t>(y) << 16) | 0xFFFFu;
+      auto block = decode_landblock(read(*cell_, id));
+      ASSERT_TRUE(block.ok()) << format_record_id(id);
+      for (int cx = 0; cx < 8; ++cx) {
+        for (int cy = 0; cy < 8; ++cy) codes.insert(palette_code(*block, cx, cy));
+      }
+    }
+  }
+  int uniform = 0;
+  for (std::uint32_t pcode : codes) {
+    auto t = merger.build(pcode);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    EXPECT_TRUE(t->skipped.empty()) << format_record_id(pcode);
+    EXPECT_EQ(t->size, 256u);
+    uniform += single_texture(pcode) ? 1 : 0;
+  }
+  EXPECT_GT(uniform, 0);
+  EXPECT_LT(uniform, static_cast<int>(codes.size()));
 }
 
 TEST_F(SyntheticAssets, CompressedRecordsReadTheSame) {
