@@ -1,6 +1,7 @@
 // The fragment part every lit surface shares: the interpolated colour (or the per-pixel
-// formula), times the albedo (texture stage MODULATE, ACRender::landPolyDraw), then the fog
-// blend with the interpolated vertex fog factor (1 where fog is off: the blend returns c exactly).
+// formula), times the albedo, times the texel (texture stage MODULATE, ACRender::landPolyDraw),
+// then the fog blend with the interpolated vertex fog factor (1 where fog is off: the blend
+// returns c exactly).
 in vec3 v_color;
 in vec3 v_normal;
 in vec3 v_world;
@@ -8,12 +9,15 @@ in vec3 v_albedo;
 in float v_fog;
 out vec4 frag_color;
 
-void acl_surface() {
+// `texel`: the stage-0 texture sample (vec3(1.0) for untextured draws: the product is then exact).
+void acl_surface_modulated(vec3 texel) {
 #ifdef ACLIGHT_PER_PIXEL
   vec3 c = acl_light(normalize(v_normal), v_world);
 #else
   vec3 c = v_color;
 #endif
-  c = clamp(c * v_albedo, 0.0, 1.0);
+  c = clamp(c * v_albedo * texel, 0.0, 1.0);
   frag_color = vec4(v_fog < 1.0 ? acl_fog_blend(c, v_fog) : c, 1.0);
 }
+
+void acl_surface() { acl_surface_modulated(vec3(1.0)); }

@@ -1,18 +1,22 @@
 #version 330 core
-// Terrain: one vertex per landblock vertex, the block's own vertex normal (block edges see only
-// their own side, spec §4.9), drawn 0.01 below its geometry (zFightTerrainAdjust, spec §4.10).
+// Terrain: four vertices per cell (one UV square per cell, CLandBlockStruct::land_uvs: SW (0,1),
+// SE (1,1), NE (1,0), NW (0,0)), the block's own vertex normal (block edges see only their own
+// side, spec §4.9), drawn 0.01 below its geometry (zFightTerrainAdjust, spec §4.10).
 #include "lighting.glsl"
 #include "vertex_common.glsl"
 
 layout(location = 0) in vec3 a_position;  // world units, relative to the scene origin
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_albedo;    // normalised bytes
+layout(location = 3) in vec3 a_land_uv;   // u, v, texture layer of the cell
 
 uniform mat4 u_view;
 uniform mat4 u_proj;
+out vec3 v_land_uv;
 
 void main() {
   vec3 drawn = vec3(a_position.xy, a_position.z - 0.01);
   acl_vertex(drawn, a_normal, a_albedo.rgb);
+  v_land_uv = a_land_uv;
   gl_Position = u_proj * (u_view * vec4(drawn, 1.0));
 }

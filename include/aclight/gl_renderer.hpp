@@ -13,6 +13,7 @@
 #include "aclight/gl_camera.hpp"
 #include "aclight/gl_context.hpp"
 #include "aclight/image.hpp"
+#include "aclight/land_surf_cache.hpp"
 #include "aclight/landblock.hpp"
 #include "aclight/lighting.hpp"
 #include "aclight/result.hpp"
@@ -34,6 +35,10 @@ struct TerrainScene {
   Bounds3 bounds;  // scene-relative, over every vertex
   LodMode lod = LodMode::kFull;
   int viewer_block_x = -1, viewer_block_y = -1;  // kRetail: the block the rings centre on
+  // Per block, per cell (index cy + cx * side_cell_count, the order of sw_to_ne_cut), the cell's
+  // palette code at the block's LOD (CLandBlockStruct::GetCellRotation; size nibble 4 in the LOD
+  // rings): the key of its terrain texture (docs/terrain-texture.md "Drawing").
+  std::vector<std::vector<std::uint32_t>> cell_pcodes;
 };
 // Full-resolution blocks (poly size 1) for each landblock, with `height_table`.
 ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
@@ -46,7 +51,9 @@ ACLIGHT_API TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
                                             std::span<const float, 256> height_table, LodMode mode,
                                             int viewer_block_x, int viewer_block_y);
 
-enum class AlbedoMode : std::uint8_t { kPalette, kWhite };
+// kRetail: each cell's TexMerge texture (TerrainRenderer::upload_textures), stage 0 MODULATE with
+// the vertex colour (D3DPolyRender::SetSurface; docs/terrain-texture.md "Drawing").
+enum class AlbedoMode : std::uint8_t { kPalette, kWhite, kRetail };
 // A flat albedo per terrain type (bits 2–6 of the terrain word; docs/terrain.md): greens for
 // grass, browns for dirt, greys for rock, blues for water, white for snow. Not retail textures.
 ACLIGHT_API Color8 terrain_albedo(int terrain_type);
@@ -72,6 +79,15 @@ struct TerrainRenderSettings {
   bool fog = true;
 };
 
+// What TerrainRenderer::upload_textures put on the GPU.
+struct TerrainTextureUpload {
+  std::size_t cells = 0;     // cells textured
+  std::size_t surfaces = 0;  // distinct palette codes (one array layer each)
+  std::size_t arrays = 0;    // array textures (one per edge N and address mode, split at the
+                             // driver's layer limit)
+  std::size_t bytes = 0;     // of every mip level uploaded
+};
+
 // Uploads a scene once and renders frames of it into an offscreen framebuffer.
 class ACLIGHT_API TerrainRenderer {
  public:
@@ -79,6 +95,15 @@ class ACLIGHT_API TerrainRenderer {
                                                          const TerrainScene& scene, int width,
                                                          int height);
   ~TerrainRenderer();
+  // The retail terrain textures of the scene's cells (LandSurf::SelectTerrain per cell): each
+  // distinct palette code's mip chain from `cache` becomes one layer of a 2D array texture; cells
+  // whose code is single-texture sample with WRAP, the others with CLAMP (D3DPolyRender::
+  // SetSurface), trilinear, the cache's mip levels. The cells' counts are released again once
+  // uploaded (the GPU holds the copies; a cache with retain_released keeps them for the next
+  // upload). A surface whose build failed is an Error naming the cell, the pcode and the missing
+  // id (retail would draw it white). Needed once before drawing with AlbedoMode::kRetail; a
+  // second call replaces the textures.
+  Result<TerrainTextureUpload> upload_textures(LandSurfCache& cache);
   // Draws one frame (the UBO is built from the snapshot for this frame) and waits for it.
   Status draw(const AtmosphereSnapshot& snapshot, const TerrainRenderSettings& settings);
   // The last frame, rows top to bottom.

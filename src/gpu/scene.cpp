@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "aclight/gl_renderer.hpp"
+#include "aclight/landtex.hpp"
 
 namespace aclight {
 
@@ -43,6 +44,14 @@ TerrainScene make_terrain_scene(std::span<const Landblock> blocks,
                           std::min(s.bounds.min.z, p.z)};
       s.bounds.max = Vec3{std::max(s.bounds.max.x, ox + p.x), std::max(s.bounds.max.y, oy + p.y),
                           std::max(s.bounds.max.z, p.z)};
+    }
+    std::vector<std::uint32_t>& codes = s.cell_pcodes.emplace_back();
+    codes.resize(static_cast<std::size_t>(t.side_cell_count) * t.side_cell_count);
+    for (int cx = 0; cx < t.side_cell_count; ++cx) {
+      for (int cy = 0; cy < t.side_cell_count; ++cy) {
+        codes[static_cast<std::size_t>(cy + cx * t.side_cell_count)] =
+            palette_code(*b, cx, cy, t.side_cell_count);
+      }
     }
     s.blocks.push_back(std::move(t));
   }

@@ -2,7 +2,7 @@
 if(TARGET aclight_gl)
   # GL tests: real OpenGL on llvmpipe through EGL (they skip only when no EGL device exists).
   add_executable(test_gl gl_program_test.cpp gl_parity_test.cpp gl_render_test.cpp gl_cli_test.cpp
-    gl_fog_test.cpp gl_lod_test.cpp)
+    gl_fog_test.cpp gl_lod_test.cpp gl_terrain_texture_test.cpp)
   target_link_libraries(test_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
   aclight_sanitizer_build_at_O0(test_gl)
   target_include_directories(test_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)

@@ -105,9 +105,11 @@ TEST(GlCliTests, BadArgumentsFailCleanly) {
        {"--eye 1,2,3", "--target 1,2,3", "--eye 1,2 --target 1,2,3", "--eye 1,2,3 --target 1,2,3",
         "--eye 1,2,x --target 0,0,0", "--eye 1,2,3 --target 0,0,0 --fov 180", "--fog maybe",
         "--sky retail", "--sky blue", "--lod some", "--eye 99999,0,10 --target 0,0,0",
-        "--block 0x5050 --blocks 2 --eye 100,100,10 --target 0,0,0"}) {
-    EXPECT_NE(
-        run(std::string("render builtin --t 0.5 ") + flags + " -o \"" + out + "\" 2>/dev/null"), 0)
+        "--block 0x5050 --blocks 2 --eye 100,100,10 --target 0,0,0", "--albedo retail",
+        "--albedo gold", "--lod-textures some"}) {
+    EXPECT_NE(cli_exit_code(std::string("render builtin --t 0.5 ") + flags + " -o \"" + out +
+                            "\" 2>/dev/null"),
+              0)
         << flags;
   }
 }
@@ -121,7 +123,7 @@ TEST(GlCliTests, SkyNoneIsBlackAndGradientIsNot) {
       "render builtin --blocks 2 --view perspective --size 64x36 --t 0.5 --group 0 -o \"" + out +
       "\"";
   for (const char* sky : {"", " --sky none", " --sky gradient"}) {
-    ASSERT_EQ(run(base + sky), 0) << sky;
+    ASSERT_EQ(cli_exit_code(base + sky), 0) << sky;
     auto img = read_png_rgba(out);
     ASSERT_TRUE(img.ok());
     const std::uint8_t* p = img->rgba.data();  // top-left pixel: sky
@@ -141,8 +143,8 @@ TEST(GlCliTests, LodRetailDiffersFromFull) {
   const std::string b = std::string(ACLIGHT_TEST_TMP) + "/lod_full.png";
   const std::string base =
       "render builtin --block 0x5050 --blocks 11 --size 176x176 --t 0.3 --group 0 -o ";
-  ASSERT_EQ(run(base + "\"" + a + "\" --lod retail"), 0);
-  ASSERT_EQ(run(base + "\"" + b + "\" --lod full"), 0);
+  ASSERT_EQ(cli_exit_code(base + "\"" + a + "\" --lod retail"), 0);
+  ASSERT_EQ(cli_exit_code(base + "\"" + b + "\" --lod full"), 0);
   auto ia = read_png_rgba(a), ib = read_png_rgba(b);
   ASSERT_TRUE(ia.ok() && ib.ok());
   long differ = 0;
@@ -171,14 +173,14 @@ TEST(GlCliTests, EyeTargetLookStraightDownThroughRadialFog) {
       "render builtin --terrain flat --block 0x2030 --blocks 3 --eye 6432,9504,300 --target "
       "6432,9504,0 --size 96x96 --t 0.5 --group 0 --albedo white -o \"" +
       out + "\"";
-  ASSERT_EQ(run(base + " --fog off"), 0);
+  ASSERT_EQ(cli_exit_code(base + " --fog off"), 0);
   auto off = read_png_rgba(out);
   ASSERT_TRUE(off.ok()) << off.error().message;
   for (std::size_t i = 0; i < off->rgba.size(); i += 4) {
     ASSERT_EQ(off->rgba[i + 1], 232) << i / 4;
     ASSERT_EQ(off->rgba[i + 2], 196) << i / 4;
   }
-  ASSERT_EQ(run(base), 0);
+  ASSERT_EQ(cli_exit_code(base), 0);
   auto on = read_png_rgba(out);
   ASSERT_TRUE(on.ok());
   const auto px = [&](int c, int r) {
@@ -189,6 +191,35 @@ TEST(GlCliTests, EyeTargetLookStraightDownThroughRadialFog) {
   // The fog colour's green 200 is below 232: greener at the centre than at a corner.
   EXPECT_GT(px(48, 48)[1], px(0, 0)[1]);
   EXPECT_EQ(px(0, 0)[1], px(95, 95)[1]);  // symmetric about the centre
+}
+
+TEST(GlCliTests, PortalTexturesTheTerrainAndMissingImagesAreNamed) {
+  // `synth assets` writes the builtin region's terrain images; with --portal the default albedo
+  // is retail (docs/terrain-texture.md "Drawing"), a different picture from --albedo palette.
+  ACLIGHT_REQUIRE_GL(ctx);
+  const std::string dir = std::string(ACLIGHT_TEST_TMP) + "/textured_assets";
+  ASSERT_EQ(cli_exit_code("synth assets -o \"" + dir + "\""), 0);
+  const std::string a = std::string(ACLIGHT_TEST_TMP) + "/textured.png";
+  const std::string b = std::string(ACLIGHT_TEST_TMP) + "/palette.png";
+  const std::string base = "render builtin --blocks 1 --size 96x96 --t 0.5 --group 0 --portal \"" +
+                           dir + "/client_portal.dat\" -o ";
+  ASSERT_EQ(cli_exit_code(base + "\"" + a + "\""), 0);
+  ASSERT_EQ(cli_exit_code(base + "\"" + b + "\" --albedo palette"), 0);
+  auto ia = read_png_rgba(a), ib = read_png_rgba(b);
+  ASSERT_TRUE(ia.ok() && ib.ok());
+  long differ = 0, black = 0;
+  for (std::size_t i = 0; i < ia->rgba.size(); i += 4) {
+    differ += ia->rgba[i] != ib->rgba[i] || ia->rgba[i + 1] != ib->rgba[i + 1];
+    black += ia->rgba[i] + ia->rgba[i + 1] + ia->rgba[i + 2] == 0;
+  }
+  EXPECT_GT(differ, 96 * 96 / 2);
+  EXPECT_LT(black, 96 * 4);  // the top view is all terrain (the fill rule may leave an edge)
+  // A dat without the terrain images (the cell dat): the error names the missing texture.
+  const test::CliRun r =
+      test::run_cli("render builtin --blocks 1 --size 96x96 --t 0.5 --group 0 --portal \"" + dir +
+                    "/client_cell_1.dat\" -o \"" + a + "\"");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("0x05F000"), std::string::npos) << r.err;
 }
 #endif
 

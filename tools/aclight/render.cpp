@@ -21,7 +21,7 @@ struct RenderArgs {
   MomentArgs moment;
   std::string model = "retail-terrain";
   std::string compare;
-  std::string albedo = "palette";
+  AlbedoArgs albedo;
   CameraArgs camera;
   std::string fog = "on";
   std::string sky = "none";
@@ -53,8 +53,8 @@ int run(const RenderArgs& a) {
   }
   if (a.sky != "none" && a.sky != "gradient")
     return fail("--sky: retail, none or gradient, got \"" + a.sky + "\"");
-  if (a.albedo != "palette" && a.albedo != "white")
-    return fail("--albedo: palette or white, got \"" + a.albedo + "\"");
+  auto albedo = albedo_mode(a.albedo, a.region);
+  if (!albedo) return fail(albedo.error());
   const bool top = a.view == "top" && a.camera.eye.empty();
   std::pair<int, int> size = top ? std::make_pair(768, 768) : std::make_pair(1280, 720);
   if (!a.size.empty()) {
@@ -97,10 +97,15 @@ int run(const RenderArgs& a) {
   }
   settings.fog = a.fog == "on";
   settings.sky = a.sky == "gradient" ? SkyMode::kGradient : SkyMode::kNone;
-  settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
+  settings.albedo = *albedo;
   settings.model = *model;
   auto renderer = TerrainRenderer::create(**ctx, *scene, size.first, size.second);
   if (!renderer) return fail(renderer.error());
+  if (*albedo == AlbedoMode::kRetail) {
+    auto up = upload_retail_textures(**renderer, *region, texture_portal(a.albedo, a.region),
+                                     a.albedo.lod_textures == "literal");
+    if (!up) return fail(up.error());
+  }
   if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());
   RgbaImage image = (*renderer)->read_image();
   if (second) {
@@ -128,7 +133,7 @@ CommandRegistrar reg{
       add_moment_options(app, a->moment);
       app.add_option("--model", a->model, "lighting model")->capture_default_str();
       app.add_option("--compare", a->compare, "a second model, rendered beside the first");
-      app.add_option("--albedo", a->albedo, "palette or white")->capture_default_str();
+      add_albedo_options(app, a->albedo);
       add_camera_options(app, a->camera);
       app.add_option("--fog", a->fog, "on, or off (the player's \"Disable distance fog\" option)")
           ->capture_default_str();

@@ -51,6 +51,26 @@ std::optional<std::pair<int, int>> block_of(float x, float y);
 Result<std::pair<int, int>> parse_size(const std::string& text);
 Result<LightingModel> model_by_name(const std::string& name);
 
+// --albedo retail|palette|white, --portal P.dat, --lod-textures literal|filtered (docs/
+// terrain-texture.md "Drawing"): retail is the default when --portal is given.
+struct AlbedoArgs {
+  std::string albedo;  // "" = retail with --portal, else palette
+  std::string portal;  // the dat the terrain textures come from
+  std::string lod_textures = "literal";
+};
+void add_albedo_options(CLI::App& app, AlbedoArgs& args);
+// The mode the arguments select; `region_arg` stands in for --portal when it is a portal dat.
+// Errors: an unknown name, retail with no portal dat.
+Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& region_arg);
+// The retail terrain textures of the renderer's scene, merged from `portal_path` through the
+// region's TexMerge (strict: a missing image is an error naming its id) into a LandSurfCache, and
+// uploaded.
+Result<TerrainTextureUpload> upload_retail_textures(TerrainRenderer& renderer, const Region& region,
+                                                    const std::string& portal_path,
+                                                    bool literal_reduced_detail = true);
+// The portal path `args` name (--portal, else `region_arg` when it is a dat).
+std::string texture_portal(const AlbedoArgs& args, const std::string& region_arg);
+
 }  // namespace aclight::cli
 
 #endif  // ACLIGHT_HAVE_GL
