@@ -2,16 +2,21 @@
 // 1280×720 (issue 5), for the builtin landscape seen in perspective and from the top; the retail
 // scene (issue 11: the 11 × 11 LOD window around the viewer, seen from inside it with retail's
 // field of view and radial fog, black clear); and the CPU relight of the same vertices in the
-// same run for scale.
+// same run for scale; and the retail scene with retail terrain textures, once they are cached.
 //   build/release/bench/bench_gpu --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #ifdef ACLIGHT_HAVE_GL
+#include <map>
 #include <memory>
 
 #include "aclight/builtin_terrain.hpp"
 #include "aclight/gl.hpp"
+#include "aclight/land_surf_cache.hpp"
+#include "aclight/landtex_merge.hpp"
+#include "aclight/load_region.hpp"
 #include "aclight/synthetic.hpp"
+#include "aclight/synthetic_terrain_textures.hpp"
 
 namespace aclight {
 namespace {
@@ -117,6 +122,71 @@ void BM_RetailSceneFrame(benchmark::State& state) {
   state.SetLabel(ctx->renderer());
 }
 BENCHMARK(BM_RetailSceneFrame)
+    ->ArgNames({"lod"})
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The retail scene of BM_RetailSceneFrame with retail terrain textures (AlbedoMode::kRetail,
+// docs/terrain-texture.md "Drawing"): the builtin region's TexMerge (base_tex_size 256) over its
+// synthetic images, every cell's texture merged into a LandSurfCache and uploaded before timing
+// starts (the textures are cached), then frames of the textured scene.
+void BM_RetailSceneTexturedFrame(benchmark::State& state) {
+  GlContext* ctx = context();
+  if (ctx == nullptr) {
+    state.SkipWithError("no EGL device");
+    return;
+  }
+  const bool lod = state.range(0) != 0;
+  const Region& region = builtin_region();
+  const auto table = synthetic_height_table();
+  auto lbs = builtin_terrain(TerrainArea{0xA9, 0xB4, 11}, table);
+  const TerrainScene scene = lod ? make_terrain_scene(*lbs, table, LodMode::kRetail, 0xAE, 0xB9)
+                                 : make_terrain_scene(*lbs, table);
+  constexpr int kW = 1280, kH = 720;
+  auto renderer = TerrainRenderer::create(*ctx, scene, kW, kH);
+  if (!renderer) {
+    state.SkipWithError(renderer.error().message.c_str());
+    return;
+  }
+  auto records = std::make_shared<std::map<std::uint32_t, std::vector<std::uint8_t>>>();
+  for (DatWriteRecord& r : synthetic_terrain_texture_records(region.terrain->land_surf.tex_merge,
+                                                             region.terrain->terrain_types)) {
+    (*records)[r.id] = std::move(r.bytes);
+  }
+  auto images = std::make_shared<DatTerrainImages>(
+      RecordReader([records](std::uint32_t id) -> Result<std::vector<std::uint8_t>> {
+        auto it = records->find(id);
+        if (it == records->end()) return Error{ErrorCode::kNotFound, "no such record"};
+        return it->second;
+      }));
+  LandSurfCache cache(TexMerger(region.terrain->land_surf.tex_merge, images));
+  auto up = (*renderer)->upload_textures(cache);
+  if (!up) {
+    state.SkipWithError(up.error().message.c_str());
+    return;
+  }
+  TerrainRenderSettings s;
+  s.width = kW;
+  s.height = kH;
+  const float z = scene.bounds.max.z + 40.0f;
+  s.camera = Camera::look_at(Vec3{1056.0f, 1056.0f, z}, Vec3{1656.0f, 1856.0f, z - 120.0f}, 67.5f,
+                             float(kW) / kH);
+  s.model = LightingModel::preset(LightingModelKind::kRetailTerrain);
+  s.albedo = AlbedoMode::kRetail;
+  const AtmosphereSnapshot snap = noon();
+  for (auto _ : state) {
+    Status st = (*renderer)->draw(snap, s);
+    if (!st) state.SkipWithError(st.error().message.c_str());
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["surfaces"] = static_cast<double>(up->surfaces);
+  state.counters["texture_MiB"] = static_cast<double>(up->bytes) / (1024.0 * 1024.0);
+  state.SetLabel(ctx->renderer());
+}
+BENCHMARK(BM_RetailSceneTexturedFrame)
     ->ArgNames({"lod"})
     ->Arg(1)
     ->Arg(0)
