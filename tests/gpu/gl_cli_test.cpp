@@ -106,7 +106,7 @@ TEST(GlCliTests, BadArgumentsFailCleanly) {
         "--eye 1,2,x --target 0,0,0", "--eye 1,2,3 --target 0,0,0 --fov 180", "--fog maybe",
         "--sky retail", "--sky blue", "--lod some", "--eye 99999,0,10 --target 0,0,0",
         "--block 0x5050 --blocks 2 --eye 100,100,10 --target 0,0,0", "--albedo retail",
-        "--albedo gold", "--lod-textures some"}) {
+        "--albedo gold"}) {
     EXPECT_NE(cli_exit_code(std::string("render builtin --t 0.5 ") + flags + " -o \"" + out +
                             "\" 2>/dev/null"),
               0)

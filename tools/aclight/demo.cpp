@@ -2,7 +2,8 @@
 // day into out/demo/ (a contact sheet of retail-terrain and legacy-terrain at five times of day,
 // a perspective view at noon, retail beside legacy at dusk, the retail scene from inside its LOD
 // window at dawn, noon and dusk, the LOD window from above beside full resolution, the `curves`
-// plot, and the synthetic assets of `synth assets` with a contact sheet of their textures) and
+// plot, the synthetic assets of `synth assets` with a contact sheet of their textures, and the
+// landscape textured from them) and
 // prints what it wrote with a short table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
@@ -50,6 +51,19 @@ int run_subcommand(const std::string& name, std::vector<std::string> args) {
     return run();
   }
   return -1;
+}
+
+// The builtin landscape with retail terrain textures (docs/terrain-texture.md), textured from the
+// `synth assets` portal dat alone: at noon in perspective, by the `render` subcommand itself.
+void render_textured_landscape(const std::string& portal, const std::string& out_dir,
+                               std::vector<std::string>& wrote) {
+  const std::string path = out_dir + "/textured_noon.png";
+  if (run_subcommand("render", {"builtin", "--view", "perspective", "--portal", portal, "--t",
+                                "0.5", "--group", "0", "-o", path}) == 0) {
+    wrote.push_back(path);
+  } else {
+    std::fprintf(stderr, "aclight demo: the textured landscape failed; skipped\n");
+  }
 }
 
 int run_demo(const std::string& out_dir) {
@@ -215,6 +229,7 @@ int run_demo(const std::string& out_dir) {
     wrote.push_back(assets_dir + "/client_portal.dat");
     wrote.push_back(assets_dir + "/client_cell_1.dat");
     wrote.push_back(textures_path);
+    render_textured_landscape(assets_dir + "/client_portal.dat", out_dir, wrote);
   } else {
     std::fprintf(stderr, "aclight demo: synth assets failed; skipped\n");
   }

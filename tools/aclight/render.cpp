@@ -103,7 +103,7 @@ int run(const RenderArgs& a) {
   if (!renderer) return fail(renderer.error());
   if (*albedo == AlbedoMode::kRetail) {
     auto up = upload_retail_textures(**renderer, *region, texture_portal(a.albedo, a.region),
-                                     a.albedo.lod_textures == "literal");
+                                     !a.albedo.resampled_lod);
     if (!up) return fail(up.error());
   }
   if (Status st = (*renderer)->draw(*snapshot, settings); !st) return fail(st.error());

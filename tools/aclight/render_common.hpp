@@ -51,12 +51,12 @@ std::optional<std::pair<int, int>> block_of(float x, float y);
 Result<std::pair<int, int>> parse_size(const std::string& text);
 Result<LightingModel> model_by_name(const std::string& name);
 
-// --albedo retail|palette|white, --portal P.dat, --lod-textures literal|filtered (docs/
-// terrain-texture.md "Drawing"): retail is the default when --portal is given.
+// --albedo retail|palette|white, --portal P.dat, --resampled-lod (docs/terrain-texture.md
+// "Drawing"): retail is the default when --portal is given.
 struct AlbedoArgs {
-  std::string albedo;  // "" = retail with --portal, else palette
-  std::string portal;  // the dat the terrain textures come from
-  std::string lod_textures = "literal";
+  std::string albedo;          // "" = retail with --portal, else palette
+  std::string portal;          // the dat the terrain textures come from
+  bool resampled_lod = false;  // MergeOptions::literal_reduced_detail off
 };
 void add_albedo_options(CLI::App& app, AlbedoArgs& args);
 // The mode the arguments select; `region_arg` stands in for --portal when it is a portal dat.

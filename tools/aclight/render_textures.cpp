@@ -19,10 +19,9 @@ void add_albedo_options(CLI::App& app, AlbedoArgs& args) {
                  "palette (a flat colour per terrain type) or white");
   app.add_option("--portal", args.portal,
                  "client_portal.dat holding the terrain textures (e.g. from `synth assets`)");
-  app.add_option("--lod-textures", args.lod_textures,
-                 "LOD and reduced-detail cells: literal (retail's crop of each texture) or "
-                 "filtered (the full composite box-filtered down)")
-      ->capture_default_str();
+  app.add_flag("--resampled-lod", args.resampled_lod,
+               "LOD and reduced-detail cells: the full composite box-filtered down, instead of "
+               "the literal retail walks (a top-left crop of each texture)");
 }
 
 inline namespace ACLIGHT_FILE_LOCAL {
@@ -41,10 +40,6 @@ std::string texture_portal(const AlbedoArgs& args, const std::string& region_arg
 }
 
 Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& region_arg) {
-  if (args.lod_textures != "literal" && args.lod_textures != "filtered") {
-    return Error{ErrorCode::kParse,
-                 "--lod-textures: literal or filtered, got \"" + args.lod_textures + "\""};
-  }
   const std::string name =
       args.albedo.empty() ? (args.portal.empty() ? "palette" : "retail") : args.albedo;
   if (name == "palette") return AlbedoMode::kPalette;
