@@ -1,7 +1,8 @@
 #version 330 core
 // Terrain: four vertices per cell (one UV square per cell, CLandBlockStruct::land_uvs: SW (0,1),
-// SE (1,1), NE (1,0), NW (0,0)), the block's own vertex normal (block edges see only their own
-// side, spec §4.9), drawn 0.01 below its geometry (zFightTerrainAdjust, spec §4.10).
+// SE (1,1), NE (1,0), NW (0,0); docs/terrain-texture.md "Drawing"), the block's own vertex normal
+// (block edges see only their own side, CLandBlockStruct::calc_lighting (docs/lighting.md
+// "retail-terrain")), drawn 0.01 below its geometry (zFightTerrainAdjust, ACRender::landPolyDraw).
 #include "lighting.glsl"
 #include "vertex_common.glsl"
 

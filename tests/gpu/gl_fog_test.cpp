@@ -149,9 +149,9 @@ TEST(GlFogTests, TopDownFlatWhiteThroughBlackFogIsTheRadialFormula) {
 }
 
 TEST(GlFogTests, StraightDownHasNorthUpAndEastRight) {
-  // DESIGN.md: looking straight down, +y is up in the image. 2 × 2 flat blocks, only the
-  // north-west one (block (0, 1)) snow (terrain type 15), the rest grassland (1): from above the
-  // centre, the top-left quadrant is the snow albedo and the others green.
+  // docs/gpu.md "Command line": looking straight down, +y is up in the image. 2 × 2 flat blocks,
+  // only the north-west one (block (0, 1)) snow (terrain type 15), the rest grassland (1): from
+  // above the centre, the top-left quadrant is the snow albedo and the others green.
   ACLIGHT_REQUIRE_GL(ctx);
   std::vector<Landblock> blocks;
   for (int bx = 0; bx < 2; ++bx) {

@@ -128,7 +128,7 @@ TEST_F(SyntheticAssets, EveryTypeIsPresentWithTheDocumentedCounts) {
   EXPECT_EQ(count[AssetType::kRenderSurface], 17 + 41);
   EXPECT_EQ(count[AssetType::kSurfaceTexture], 17 + 41);
   EXPECT_EQ(count[AssetType::kSurface], 19);
-  EXPECT_EQ(count[AssetType::kGfxObj], 12);
+  EXPECT_EQ(count[AssetType::kGfxObj], 13);
   EXPECT_EQ(count[AssetType::kGfxObjDegrade], 1);
   EXPECT_EQ(count[AssetType::kSetup], 4);
   EXPECT_EQ(count[AssetType::kEnvironment], 1);
@@ -371,8 +371,9 @@ TEST_F(SyntheticAssets, DungeonCellsAreJoinedByPortalsThatMeet) {
     EXPECT_EQ(c.environment_did(), kSynthDungeonEnvironment);
     EXPECT_EQ(c.landblock_mask(), 0x01010000u);
     EXPECT_FALSE(c.seen_outside());
-    ASSERT_EQ(c.static_objects.size(), 1u);
+    ASSERT_EQ(c.static_objects.size(), id == kSynthDungeonCells[1] ? 2u : 1u);
     EXPECT_EQ(c.static_objects[0].id, kSynthTorchSetup);
+    if (c.static_objects.size() == 2) EXPECT_EQ(c.static_objects[1].id, kSynthCrateGfxObj);
     EXPECT_EQ(c.visible_cells.size(), 2u);
     EXPECT_EQ(c.surface_did(3), kSynthSurfacePortal);
     cells[static_cast<std::uint16_t>(id & 0xFFFF)] = c;
@@ -429,7 +430,9 @@ TEST_F(SyntheticAssets, DungeonCellsAreJoinedByPortalsThatMeet) {
 TEST_F(SyntheticAssets, RoomWallsFaceInward) {
   auto env = decode_environment(read(*portal_, kSynthDungeonEnvironment));
   const CellStruct& room = env->cell_structs[0];
-  EXPECT_EQ(room.polygons.size(), 9u);  // floor, ceiling, 3 walls, 3 wall pieces + the portal
+  // 1 m grids: floor and ceiling 10 × 10 each, 3 walls 10 × 4, the doorway wall's pieces 4 × 4,
+  // 4 × 4 and the lintel 2 × 1, and the portal: 200 + 120 + 34 + 1.
+  EXPECT_EQ(room.polygons.size(), 355u);
   for (const Polygon& p : room.polygons) {
     const Plane pl = polygon_plane(room.vertices, p);
     EXPECT_GT(pl.n.x * 5 + pl.n.y * 5 + pl.n.z * 2 + pl.d, 0.0f) << "polygon " << p.id;

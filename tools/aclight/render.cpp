@@ -8,6 +8,7 @@
 #include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "moment.hpp"
+#include "render_cell.hpp"
 #include "render_common.hpp"
 
 namespace aclight::cli {
@@ -24,11 +25,17 @@ struct RenderArgs {
   AlbedoArgs albedo;
   CameraArgs camera;
   std::string fog = "on";
-  std::string sky = "none";
+  SceneArgs scene;
   std::string output;
+  CellRenderArgs cell;
 };
 
 int run(const RenderArgs& a) {
+  if (!a.cell.cell.empty()) return run_render_cell(a.cell, a.camera, a.size, a.output);
+  if (a.region.empty() || (a.moment.time.empty() && a.moment.t.empty())) {
+    (void)fail("render needs REGION and one of --time, --t (or --cell with --portal, --cell-dat)");
+    return 2;
+  }
   auto region = load_region(a.region);
   if (!region) return fail(region.error());
   auto moment = to_moment(a.moment);
@@ -46,14 +53,9 @@ int run(const RenderArgs& a) {
   if (a.view != "top" && a.view != "perspective")
     return fail("--view: top or perspective, got \"" + a.view + "\"");
   if (a.fog != "on" && a.fog != "off") return fail("--fog: on or off, got \"" + a.fog + "\"");
-  if (a.sky == "retail") {
-    return fail(
-        "--sky retail: the sky pass (sky objects from portal assets) is not drawn yet; use none "
-        "(retail's black clear) or gradient (non-retail)");
-  }
-  if (a.sky != "none" && a.sky != "gradient")
-    return fail("--sky: retail, none or gradient, got \"" + a.sky + "\"");
-  auto albedo = albedo_mode(a.albedo, a.region);
+  auto sky = sky_mode(a.scene);
+  if (!sky) return fail(sky.error());
+  auto albedo = albedo_mode(a.albedo, a.scene.portal, a.region);
   if (!albedo) return fail(albedo.error());
   const bool top = a.view == "top" && a.camera.eye.empty();
   std::pair<int, int> size = top ? std::make_pair(768, 768) : std::make_pair(1280, 720);
@@ -96,13 +98,19 @@ int run(const RenderArgs& a) {
         a.view == "top" ? Camera::top(*scene) : Camera::perspective_view(*scene, aspect);
   }
   settings.fog = a.fog == "on";
-  settings.sky = a.sky == "gradient" ? SkyMode::kGradient : SkyMode::kNone;
   settings.albedo = *albedo;
   settings.model = *model;
+  auto retail = make_retail_scene(**ctx, a.scene, *sky, a.terrain, *scene);
+  if (!retail) return fail(retail.error());
+  if (Status st =
+          prepare_scene_frame(retail->get(), *sky, *snapshot, *scene, settings, snapshot->time);
+      !st) {
+    return fail(st.error());
+  }
   auto renderer = TerrainRenderer::create(**ctx, *scene, size.first, size.second);
   if (!renderer) return fail(renderer.error());
   if (*albedo == AlbedoMode::kRetail) {
-    auto up = upload_retail_textures(**renderer, *region, texture_portal(a.albedo, a.region),
+    auto up = upload_retail_textures(**renderer, *region, texture_portal(a.scene.portal, a.region),
                                      !a.albedo.resampled_lod);
     if (!up) return fail(up.error());
   }
@@ -126,22 +134,21 @@ CommandRegistrar reg{
     "render", "lit terrain to PNG; --compare puts two models side by side",
     [](CLI::App& app) -> Runner {
       auto a = std::make_shared<RenderArgs>();
-      app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
+      app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin");
       add_terrain_options(app, a->terrain);
       app.add_option("--view", a->view, "top or perspective")->capture_default_str();
       app.add_option("--size", a->size, "WxH (default 768x768 top, 1280x720 perspective)");
       add_moment_options(app, a->moment);
+      app.get_option_group("moment")->require_option(0, 1);  // none with --cell
       app.add_option("--model", a->model, "lighting model")->capture_default_str();
       app.add_option("--compare", a->compare, "a second model, rendered beside the first");
       add_albedo_options(app, a->albedo);
       add_camera_options(app, a->camera);
       app.add_option("--fog", a->fog, "on, or off (the player's \"Disable distance fog\" option)")
           ->capture_default_str();
-      app.add_option("--sky", a->sky,
-                     "none (retail's black clear, no sky objects), gradient (NON-RETAIL "
-                     "background), retail (the sky pass; not drawn yet)")
-          ->capture_default_str();
+      add_scene_options(app, a->scene);
       app.add_option("-o,--output", a->output, "output PNG")->required();
+      add_cell_render_options(app, a->cell);
       return [a] { return run(*a); };
     }};
 

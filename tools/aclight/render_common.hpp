@@ -24,7 +24,7 @@ struct TerrainArgs {
 
 void add_terrain_options(CLI::App& app, TerrainArgs& args);
 
-// --eye X,Y,Z --target X,Y,Z --fov DEG (DESIGN.md "Camera and drawing flags"): AC world units,
+// --eye X,Y,Z --target X,Y,Z --fov DEG (docs/gpu.md "Command line"): AC world units,
 // z up, vertical field of view (retail 67.5°).
 struct CameraArgs {
   std::string eye, target;
@@ -51,25 +51,50 @@ std::optional<std::pair<int, int>> block_of(float x, float y);
 Result<std::pair<int, int>> parse_size(const std::string& text);
 Result<LightingModel> model_by_name(const std::string& name);
 
-// --albedo retail|palette|white, --portal P.dat, --resampled-lod (docs/terrain-texture.md
-// "Drawing"): retail is the default when --portal is given.
+// --portal, --sky and --objects (DESIGN.md "Camera and drawing flags"): the sky pass and the
+// static objects from portal assets.
+struct SceneArgs {
+  std::string portal;  // client_portal.dat
+  std::string sky;     // retail | none | gradient; empty: retail with --portal, else none
+  bool objects = false;
+};
+void add_scene_options(CLI::App& app, SceneArgs& args);
+// The --sky value after its default.
+Result<SkyMode> sky_mode(const SceneArgs& args);
+// The cell dat objects come from: --terrain when it is a dat, else client_cell_1.dat beside
+// --portal (what `aclight synth assets` writes), else none.
+std::string object_cell_dat(const SceneArgs& scene, const TerrainArgs& terrain);
+// The RetailScene of the arguments (nullptr when neither the sky pass nor objects are asked
+// for), with the scene's static objects added.
+Result<std::unique_ptr<RetailScene>> make_retail_scene(GlContext& context, const SceneArgs& args,
+                                                       SkyMode sky, const TerrainArgs& terrain,
+                                                       const TerrainScene& scene);
+// One frame of the scene: the sky lists for `snapshot` and the camera's eye (SkyMode::kRetail),
+// and the settings' scene pointer.
+Status prepare_scene_frame(RetailScene* scene, SkyMode sky, const AtmosphereSnapshot& snapshot,
+                           const TerrainScene& terrain, TerrainRenderSettings& settings,
+                           double now);
+
+// --albedo retail|palette|white and --resampled-lod (docs/terrain-texture.md "Drawing"); the
+// terrain textures come from SceneArgs' --portal, and retail is the default when it is given.
 struct AlbedoArgs {
   std::string albedo;          // "" = retail with --portal, else palette
-  std::string portal;          // the dat the terrain textures come from
   bool resampled_lod = false;  // MergeOptions::literal_reduced_detail off
 };
 void add_albedo_options(CLI::App& app, AlbedoArgs& args);
-// The mode the arguments select; `region_arg` stands in for --portal when it is a portal dat.
-// Errors: an unknown name, retail with no portal dat.
-Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& region_arg);
+// The mode the arguments select, `portal` being --portal; `region_arg` stands in for it when it
+// is a portal dat. Errors: an unknown name, retail with no portal dat.
+Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& portal,
+                               const std::string& region_arg);
 // The retail terrain textures of the renderer's scene, merged from `portal_path` through the
 // region's TexMerge (strict: a missing image is an error naming its id) into a LandSurfCache, and
 // uploaded.
 Result<TerrainTextureUpload> upload_retail_textures(TerrainRenderer& renderer, const Region& region,
                                                     const std::string& portal_path,
                                                     bool literal_reduced_detail = true);
-// The portal path `args` name (--portal, else `region_arg` when it is a dat).
-std::string texture_portal(const AlbedoArgs& args, const std::string& region_arg);
+// The dat the terrain textures come from: `portal` (--portal), else `region_arg` when it is a
+// portal dat, else "".
+std::string texture_portal(const std::string& portal, const std::string& region_arg);
 
 }  // namespace aclight::cli
 

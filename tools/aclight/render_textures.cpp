@@ -17,8 +17,6 @@ void add_albedo_options(CLI::App& app, AlbedoArgs& args) {
   app.add_option("--albedo", args.albedo,
                  "retail (each cell's TexMerge texture, MODULATE; the default with --portal), "
                  "palette (a flat colour per terrain type) or white");
-  app.add_option("--portal", args.portal,
-                 "client_portal.dat holding the terrain textures (e.g. from `synth assets`)");
   app.add_flag("--resampled-lod", args.resampled_lod,
                "LOD and reduced-detail cells: the full composite box-filtered down, instead of "
                "the literal retail walks (a top-left crop of each texture)");
@@ -34,20 +32,21 @@ bool is_portal_dat(const std::string& path) {
 
 }  // namespace ACLIGHT_FILE_LOCAL
 
-std::string texture_portal(const AlbedoArgs& args, const std::string& region_arg) {
-  if (!args.portal.empty()) return args.portal;
+std::string texture_portal(const std::string& portal, const std::string& region_arg) {
+  if (!portal.empty()) return portal;
   return is_portal_dat(region_arg) ? region_arg : std::string{};
 }
 
-Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& region_arg) {
+Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& portal,
+                               const std::string& region_arg) {
   const std::string name =
-      args.albedo.empty() ? (args.portal.empty() ? "palette" : "retail") : args.albedo;
+      args.albedo.empty() ? (portal.empty() ? "palette" : "retail") : args.albedo;
   if (name == "palette") return AlbedoMode::kPalette;
   if (name == "white") return AlbedoMode::kWhite;
   if (name != "retail") {
     return Error{ErrorCode::kParse, "--albedo: retail, palette or white, got \"" + name + "\""};
   }
-  if (texture_portal(args, region_arg).empty()) {
+  if (texture_portal(portal, region_arg).empty()) {
     return Error{ErrorCode::kBadValue,
                  "--albedo retail: the terrain textures come from a portal dat; give --portal "
                  "P.dat (`aclight synth assets -o DIR` writes one)"};
