@@ -1,7 +1,8 @@
-// The sky pass on the GPU (docs/gpu.md "Sky pass"): a sky object on a solid-colour Surface
-// renders the colour of the retail-object formula (retail-behaviour §5.7 item 9 with §5.3–5.4
-// and the GameSky values of §6.2), worked out here by hand; depth test ALWAYS; the after pass
-// drawn after the terrain.
+// The sky pass on the GPU (docs/gpu.md "Sky pass"): a sky object on a solid-colour Surface renders
+// the colour of the retail-object formula (RenderDeviceD3D::SetCurrentMaterial with
+// PrimD3DRender::UpdateLightsInternal and SmartBox::SetWorldAmbientLight, docs/lighting.md
+// "retail-object", and the GameSky::UseTime values, docs/gpu.md "Sky pass"), worked out here by
+// hand; depth test ALWAYS; the after pass drawn after the terrain.
 #include <gtest/gtest.h>
 
 #include "aclight/gl_scene.hpp"
@@ -77,8 +78,8 @@ TEST(GlSkyPass, SolidLuminousSurfaceRendersTheRetailObjectFormula) {
 
 TEST(GlSkyPass, KeyframeLuminosityAndMaxBrightSetTheMaterial) {
   ACLIGHT_REQUIRE_GL(ctx);
-  // A non-luminous white surface; the keyframe gives luminosity 20 and max_bright 50 (§6.2):
-  // Me = 0.2, Md = 0.5, Ma = 1.
+  // A non-luminous white surface; the keyframe gives luminosity 20 and max_bright 50
+  // (GameSky::UseTime): Me = 0.2, Md = 0.5, Ma = 1.
   test::SquareSpec spec;
   spec.color = 0xFFFFFFFFu;
   SkyObjectState sky;
@@ -123,6 +124,24 @@ TEST(GlSkyPass, AfterPassObjectIsDrawnInTheWeatherPass) {
   auto img = render_sky(*ctx, spec, SkyObjectState{}, /*after_pass=*/true);
   ASSERT_TRUE(img.ok()) << img.error().message;
   expect_near_bytes(centre(*img), 151.0 * 128 / 255, 183.0, 195.0 * 64 / 255);
+}
+
+TEST(GlSkyPass, FarPlaneIsFourTimesTheCameras) {
+  ACLIGHT_REQUIRE_GL(ctx);
+  // The camera's far plane is 4000 (Camera::look_at's default, retail's zfar): GameSky::Draw
+  // draws out to 16000, so a square 8000 units away is drawn and one 20000 away is clipped.
+  test::SquareSpec spec;
+  spec.color = 0xFF80FF40u;
+  spec.luminosity = 0.2f;
+  spec.z = 8000.0f;
+  auto near_img = render_sky(*ctx, spec, SkyObjectState{});
+  ASSERT_TRUE(near_img.ok()) << near_img.error().message;
+  expect_near_bytes(centre(*near_img), 151.0 * 128 / 255, 183.0, 195.0 * 64 / 255);
+  spec.z = 20000.0f;
+  spec.half = 20000.0f;
+  auto far_img = render_sky(*ctx, spec, SkyObjectState{});
+  ASSERT_TRUE(far_img.ok()) << far_img.error().message;
+  expect_near_bytes(centre(*far_img), 0.0, 0.0, 0.0);
 }
 
 }  // namespace
