@@ -12,7 +12,7 @@ if(ACLIGHT_BUILD_GL)
   target_link_libraries(aclight_gl PUBLIC aclight PRIVATE OpenGL::EGL OpenGL::OpenGL PkgConfig::CAIRO)
   # Every shader file, embedded at build time (cmake/Embed.cmake); names in shaders.cpp.
   set(ACLIGHT_SHADERS lighting.glsl vertex_common.glsl surface.glsl vertex_color.frag terrain.vert
-      mesh.vert mesh_instanced.vert sky.vert sky.frag
+      terrain.frag mesh.vert mesh_instanced.vert sky.vert sky.frag
       d3d_lighting.glsl interior.vert interior.frag object.vert object.frag)
   set(ACLIGHT_SHADERS ${ACLIGHT_SHADERS} PARENT_SCOPE)
   foreach(file IN LISTS ACLIGHT_SHADERS)

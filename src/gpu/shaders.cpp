@@ -15,6 +15,7 @@ ACLIGHT_SHADER(shader_vertex_common_glsl)
 ACLIGHT_SHADER(shader_surface_glsl)
 ACLIGHT_SHADER(shader_vertex_color_frag)
 ACLIGHT_SHADER(shader_terrain_vert)
+ACLIGHT_SHADER(shader_terrain_frag)
 ACLIGHT_SHADER(shader_mesh_vert)
 ACLIGHT_SHADER(shader_mesh_instanced_vert)
 ACLIGHT_SHADER(shader_sky_vert)
@@ -47,6 +48,7 @@ const EmbeddedFile kFiles[] = {
     ACLIGHT_FILE("surface.glsl", shader_surface_glsl),
     ACLIGHT_FILE("vertex_color.frag", shader_vertex_color_frag),
     ACLIGHT_FILE("terrain.vert", shader_terrain_vert),
+    ACLIGHT_FILE("terrain.frag", shader_terrain_frag),
     ACLIGHT_FILE("mesh.vert", shader_mesh_vert),
     ACLIGHT_FILE("mesh_instanced.vert", shader_mesh_instanced_vert),
     ACLIGHT_FILE("sky.vert", shader_sky_vert),
@@ -125,12 +127,14 @@ std::string_view program_name(ProgramKind kind) {
 
 namespace {
 
-// The file a stage of `kind` is built from: terrain, mesh and mesh_instanced share one fragment
-// shader (the interpolated vertex colour, surface.glsl); the others have their own.
+// The file a stage of `kind` is built from: mesh and mesh_instanced share one fragment shader
+// (the interpolated vertex colour, surface.glsl); terrain has its own (the cell's texture,
+// docs/terrain-texture.md "Drawing"), as do the others.
 std::string stage_file(ProgramKind kind, bool fragment) {
   if (!fragment) return std::string(program_name(kind)) + ".vert";
   switch (kind) {
     case ProgramKind::kTerrain:
+      return "terrain.frag";
     case ProgramKind::kMesh:
     case ProgramKind::kMeshInstanced:
       return "vertex_color.frag";

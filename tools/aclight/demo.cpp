@@ -4,8 +4,8 @@
 // LOD window, fog) on the synthetic assets at dawn, noon and dusk, the sky pass from dawn to night,
 // the LOD window from above beside full resolution, the `curves` plot, the synthetic assets of
 // `synth assets` with a contact sheet of their textures, and their dungeon corridor lit by
-// torches, demo_interior.cpp) and prints what it wrote with a short
-// table of the atmosphere at those times.
+// torches, demo_interior.cpp, and the landscape textured from them) and prints what it wrote with
+// a short table of the atmosphere at those times.
 #ifdef ACLIGHT_HAVE_GL
 
 #include <cstdio>
@@ -53,6 +53,19 @@ int run_subcommand(const std::string& name, std::vector<std::string> args) {
     return run();
   }
   return -1;
+}
+
+// The builtin landscape with retail terrain textures (docs/terrain-texture.md), textured from the
+// `synth assets` portal dat alone: at noon in perspective, by the `render` subcommand itself.
+void render_textured_landscape(const std::string& portal, const std::string& out_dir,
+                               std::vector<std::string>& wrote) {
+  const std::string path = out_dir + "/textured_noon.png";
+  if (run_subcommand("render", {"builtin", "--view", "perspective", "--portal", portal, "--t",
+                                "0.5", "--group", "0", "-o", path}) == 0) {
+    wrote.push_back(path);
+  } else {
+    std::fprintf(stderr, "aclight demo: the textured landscape failed; skipped\n");
+  }
 }
 
 int run_demo(const std::string& out_dir) {
@@ -299,6 +312,8 @@ int run_demo(const std::string& out_dir) {
       std::fprintf(stderr, "aclight demo: the dungeon corridor failed: %s\n",
                    st.error().message.c_str());
     }
+    // 5. The landscape textured from the synthetic assets (docs/terrain-texture.md).
+    render_textured_landscape(assets_dir + "/client_portal.dat", out_dir, wrote);
   }
 
   std::printf("aclight demo: wrote\n");

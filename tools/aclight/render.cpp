@@ -36,7 +36,9 @@ int run(const RenderArgs& a) {
   auto region = load_region(a.region);
   if (!region) return fail(region.error());
   FrameSession session;
-  auto image = render_frame(*region, a, session);
+  FrameParams params = a;
+  params.region_arg = a.region;
+  auto image = render_frame(*region, params, session);
   if (!image) return fail(image.error());
   if (Status st = write_png_rgba(a.output, *image); !st) return fail(st.error());
   std::printf("wrote %s (%dx%d)\n", a.output.c_str(), image->width, image->height);
@@ -55,7 +57,7 @@ CommandRegistrar reg{
       app.get_option_group("moment")->require_option(0, 1);  // none with --cell
       app.add_option("--model", a->model, "lighting model")->capture_default_str();
       app.add_option("--compare", a->compare, "a second model, rendered beside the first");
-      app.add_option("--albedo", a->albedo, "palette or white")->capture_default_str();
+      add_albedo_options(app, a->albedo);
       add_camera_options(app, a->camera);
       app.add_option("--fog", a->fog, "on, or off (the player's \"Disable distance fog\" option)")
           ->capture_default_str();

@@ -75,6 +75,27 @@ Status prepare_scene_frame(RetailScene* scene, SkyMode sky, const AtmosphereSnap
                            const TerrainScene& terrain, TerrainRenderSettings& settings,
                            double now);
 
+// --albedo retail|palette|white and --resampled-lod (docs/terrain-texture.md "Drawing"); the
+// terrain textures come from SceneArgs' --portal, and retail is the default when it is given.
+struct AlbedoArgs {
+  std::string albedo;          // "" = retail with --portal, else palette
+  bool resampled_lod = false;  // MergeOptions::literal_reduced_detail off
+};
+void add_albedo_options(CLI::App& app, AlbedoArgs& args);
+// The mode the arguments select, `portal` being --portal; `region_arg` stands in for it when it
+// is a portal dat. Errors: an unknown name, retail with no portal dat.
+Result<AlbedoMode> albedo_mode(const AlbedoArgs& args, const std::string& portal,
+                               const std::string& region_arg);
+// The retail terrain textures of the renderer's scene, merged from `portal_path` through the
+// region's TexMerge (strict: a missing image is an error naming its id) into a LandSurfCache, and
+// uploaded.
+Result<TerrainTextureUpload> upload_retail_textures(TerrainRenderer& renderer, const Region& region,
+                                                    const std::string& portal_path,
+                                                    bool literal_reduced_detail = true);
+// The dat the terrain textures come from: `portal` (--portal), else `region_arg` when it is a
+// portal dat, else "".
+std::string texture_portal(const std::string& portal, const std::string& region_arg);
+
 }  // namespace aclight::cli
 
 #endif  // ACLIGHT_HAVE_GL

@@ -58,8 +58,7 @@ Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, Frame
     return bad("--view: top or perspective, got \"" + a.view + "\"");
   if (a.fog != "on" && a.fog != "off") return bad("--fog: on or off, got \"" + a.fog + "\"");
   ACLIGHT_TRY_ASSIGN(SkyMode sky, sky_mode(a.scene));
-  if (a.albedo != "palette" && a.albedo != "white")
-    return bad("--albedo: palette or white, got \"" + a.albedo + "\"");
+  ACLIGHT_TRY_ASSIGN(AlbedoMode albedo, albedo_mode(a.albedo, a.scene.portal, a.region_arg));
   const bool top = a.view == "top" && a.camera.eye.empty();
   std::pair<int, int> size = top ? std::make_pair(768, 768) : std::make_pair(1280, 720);
   if (!a.size.empty()) {
@@ -86,7 +85,10 @@ Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, Frame
     }
     viewer = session.probe_->viewer;
   }
-  const std::string key = cache_key(a.terrain, viewer, size);
+  // The renderer holds the terrain textures too: a change of albedo or texture source rebuilds it.
+  const std::string key = cache_key(a.terrain, viewer, size) + "|" + a.albedo.albedo + "|" +
+                          (a.albedo.resampled_lod ? "r" : "l") + "|" + a.scene.portal + "|" +
+                          a.region_arg;
   if (!session.cache_ || session.cache_->key != key) {
     session.cache_.reset();
     ACLIGHT_TRY_ASSIGN(TerrainScene scene, load_terrain_scene(region, a.terrain, viewer));
@@ -98,6 +100,11 @@ Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, Frame
     cache->scene = std::move(scene);
     ACLIGHT_TRY_ASSIGN(cache->renderer, TerrainRenderer::create(*session.context_, cache->scene,
                                                                 size.first, size.second));
+    if (albedo == AlbedoMode::kRetail) {
+      ACLIGHT_TRY(upload_retail_textures(*cache->renderer, region,
+                                         texture_portal(a.scene.portal, a.region_arg),
+                                         !a.albedo.resampled_lod));
+    }
     session.cache_ = std::move(cache);
   }
   const TerrainScene& scene = session.cache_->scene;
@@ -115,7 +122,7 @@ Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, Frame
         a.view == "top" ? Camera::top(scene) : Camera::perspective_view(scene, aspect);
   }
   settings.fog = a.fog == "on";
-  settings.albedo = a.albedo == "white" ? AlbedoMode::kWhite : AlbedoMode::kPalette;
+  settings.albedo = albedo;
   settings.model = model;
   // The sky pass and static objects (render_common.hpp), loaded for each frame.
   ACLIGHT_TRY_ASSIGN(std::unique_ptr<RetailScene> retail,

@@ -25,10 +25,11 @@ struct FrameParams {
   MomentArgs moment;
   std::string model = "retail-terrain";
   std::string compare;  // a second model drawn beside the first; empty: none
-  std::string albedo = "palette";
+  AlbedoArgs albedo;    // --albedo retail|palette|white, --resampled-lod
   CameraArgs camera;
   std::string fog = "on";
-  SceneArgs scene;  // --portal, --sky, --objects: the sky pass and static objects
+  SceneArgs scene;         // --portal, --sky, --objects: the sky pass and static objects
+  std::string region_arg;  // REGION as typed: a portal dat there also gives terrain textures
 };
 
 // One GL context, created on first use on the calling thread and kept for every later frame

@@ -65,7 +65,7 @@ Result<FrameParams> frame_params(const Query& query, const std::string& cell_dat
     p.terrain.blocks = static_cast<int>(*v);
   }
   take(query, "lod", p.terrain.lod);
-  take(query, "albedo", p.albedo);
+  take(query, "albedo", p.albedo.albedo);
   take(query, "view", p.view);
   take(query, "eye", p.camera.eye);
   take(query, "target", p.camera.target);
