@@ -16,7 +16,8 @@ endif()
 if(TARGET bench_view AND TARGET aclight_gl)
   set(tools ${PROJECT_SOURCE_DIR}/tools/aclight)
   target_sources(bench_view PRIVATE ${tools}/render_frame.cpp ${tools}/render_common.cpp
-                                    ${tools}/moment.cpp ${tools}/view_png.cpp)
+                                    ${tools}/render_textures.cpp ${tools}/moment.cpp
+                                    ${tools}/view_png.cpp)
   target_include_directories(bench_view PRIVATE ${tools})
   target_link_libraries(bench_view PRIVATE aclight_gl ZLIB::ZLIB)
   target_compile_definitions(bench_view PRIVATE ACLIGHT_HAVE_GL=1)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -218,7 +219,15 @@ bool no_gl(const CliRun& r) {
                          r.err.find("no GL renderer") != std::string::npos);
 }
 
+// The CLI draws through llvmpipe here: in the sanitizer build its JIT allocations have no
+// symbolised frame a suppression could name, so the child runs without leak detection, as the GL
+// tests do (docs/gpu.md "Sanitizer build and llvmpipe"); every other check stays on.
+void gl_children_without_leak_check() {
+  setenv("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1", 1);
+}
+
 TEST_F(BakeCli, PngOfTheCell) {
+  gl_children_without_leak_check();
   const CliRun r = run(dir_, args("--png " + dir_.file("bake.png") + " --size 160x120"));
   if (no_gl(r)) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
@@ -230,6 +239,7 @@ TEST_F(BakeCli, PngOfTheCell) {
 
 TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
   if (!test::cli_built()) GTEST_SKIP() << "aclight CLI not built";
+  gl_children_without_leak_check();
   test::TempDir dir;
   ASSERT_EQ(run(dir, "synth assets -o " + dir.file("syn")).code, 0);
   const std::string dats = " --portal " + dir.file("syn/client_portal.dat") + " --cell-dat " +

@@ -20,3 +20,9 @@ add_test(NAME view_browser
           $<TARGET_FILE:aclight_cli> ${ACLIGHT_CHROMIUM} ${CMAKE_CURRENT_BINARY_DIR}/browser
           ${CMAKE_CURRENT_BINARY_DIR}/view.png)
 set_tests_properties(view_browser PROPERTIES TIMEOUT 300)
+# The server draws through llvmpipe: in the sanitizer build, leak detection is off for it as for
+# the GL tests (docs/gpu.md "Sanitizer build and llvmpipe"); every other check stays on.
+if(ACLIGHT_SANITIZE)
+  set_tests_properties(view_endpoints view_browser PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
