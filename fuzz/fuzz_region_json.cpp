@@ -17,7 +17,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!back.ok()) std::abort();
   if (aclight::encode_region(*back) != aclight::encode_region(*region)) std::abort();
   if (aclight::region_to_json(*back) != json) std::abort();
-  auto decoded = aclight::decode_region(aclight::encode_region(*region));
-  if (!decoded.ok()) std::abort();
+  // The binary record decodes again, except where the JSON kept bytes after SkyDesc that are not
+  // a TerrainDesc as an opaque tail (old JSON): decode_region rejects those, as retail's
+  // CRegionDesc::UnPack would (docs/terrain-texture.md "Region parts").
+  if (region->terrain || region->tail.empty()) {
+    auto decoded = aclight::decode_region(aclight::encode_region(*region));
+    if (!decoded.ok()) std::abort();
+  }
   return 0;
 }
