@@ -14,21 +14,12 @@
 #include "aclight/dat.hpp"
 #include "aclight/dat_check.hpp"
 #include "aclight/synthetic.hpp"
+#include "bench_world.hpp"
 
 namespace {
 
 const std::string& world_path(bool compressed) {
-  static std::string paths[2];
-  std::string& p = paths[compressed ? 1 : 0];
-  if (p.empty()) {
-    auto dir = std::filesystem::temp_directory_path() / "aclight-bench";
-    std::filesystem::create_directories(dir);
-    p = (dir / (compressed ? "check_world_z.dat" : "check_world.dat")).string();
-    aclight::SyntheticWorldOptions o;
-    o.compress = compressed;
-    if (!aclight::write_synthetic_world(p, o).ok()) std::abort();
-  }
-  return p;
+  return aclight::bench::synthetic_world_path(compressed);
 }
 
 // The ratio base: the directory walk and every record's bytes, nothing decoded.
