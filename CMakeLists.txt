@@ -20,6 +20,7 @@ option(ACLIGHT_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(ACLIGHT_BUILD_TOOLS "Build the aclight command-line program" ${PROJECT_IS_TOP_LEVEL})
 option(ACLIGHT_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(ACLIGHT_CLI_UNITY "Compile the CLI's subcommands in unity batches (faster clean builds)" ON)
+option(ACLIGHT_TEST_UNITY "Compile each test program's sources in unity batches (faster clean builds)" ON)
 set(ACLIGHT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 include(GNUInstallDirs)
@@ -98,14 +99,34 @@ if(ACLIGHT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the module graph and reference scripts
   include(GoogleTest)
+  # aclight_test_program(NAME): what every GoogleTest program shares, whether aclight_add_test
+  # makes it or an area with its own environment (tests/gpu, tests/interior) does.
+  function(aclight_test_program name)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+    aclight_sanitizer_build_at_O0(${name})
+    # Each test file is mostly the parse of gtest and the library's headers: compiled a batch at
+    # a time, a clean build parses them once per batch instead of once per file (docs/building.md
+    # "Build time"). A file's helpers live in `namespace ACLIGHT_TEST_LOCAL`: a name unique to the
+    # file in a unity batch (so two files' helpers of one name do not meet), empty otherwise (the
+    # anonymous namespace).
+    if(ACLIGHT_TEST_UNITY)
+      set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
+                                               UNITY_BUILD_UNIQUE_ID ACLIGHT_TEST_LOCAL)
+    else()
+      target_compile_definitions(${name} PRIVATE ACLIGHT_TEST_LOCAL=)
+    endif()
+    if(ACLIGHT_SANITIZE)
+      # Exhaustive sweeps run a stated fraction of their cases (tests/support/sanitizer_build.hpp).
+      target_compile_definitions(${name} PRIVATE ACLIGHT_SANITIZER_BUILD=1)
+    endif()
+  endfunction()
   # aclight_add_test(NAME src...): one GoogleTest executable per area, cases registered in CTest.
   function(aclight_add_test name)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE aclight GTest::gtest GTest::gtest_main)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    aclight_sanitizer_build_at_O0(${name})
+    aclight_test_program(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endfunction()
   file(GLOB ACLIGHT_TEST_AREAS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)

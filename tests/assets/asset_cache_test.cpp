@@ -15,7 +15,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 class AssetCacheTest : public ::testing::Test {
  protected:

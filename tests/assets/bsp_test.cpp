@@ -10,7 +10,7 @@
 #include "assets/spec_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 constexpr std::uint32_t kUnknownTag = 0x23232323;  // "####", the constructor default
 

@@ -18,7 +18,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 class CliTexture : public ::testing::Test {
  protected:

@@ -9,7 +9,7 @@
 #include "assets/worked_examples.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using test::hex;
 using namespace test;

@@ -7,7 +7,7 @@
 #include "records/le_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // docs/assets.md worked example: palette 0x04000001 with two colours, 16 bytes.
 const char* kTwoColours = "01 00 00 04  02 00 00 00  00 00 00 FF  00 80 FF FF";

@@ -9,7 +9,7 @@
 #include "records/le_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // docs/assets.md worked examples, 32 bytes each.
 const char* kDxt1 =

@@ -13,7 +13,7 @@
 #include "assets/hex_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 constexpr SurfaceColorSource kTex = SurfaceColorSource::kTexture;
 constexpr SurfaceColorSource kPal = SurfaceColorSource::kPaletteTexture;

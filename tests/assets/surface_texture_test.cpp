@@ -7,7 +7,7 @@
 #include "records/le_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // docs/assets.md worked example: 0x05000001 with one level 0x06000001, 17 bytes.
 const char* kOneLevel = "01 00 00 05  00 00 00 00  02  01 00 00 00  01 00 00 06";

@@ -11,7 +11,7 @@
 #include "assets/hex_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using Px = std::array<int, 4>;
 

@@ -14,7 +14,7 @@
 #include "assets/texture_internal.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using Px = std::array<int, 4>;
 

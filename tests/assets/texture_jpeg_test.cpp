@@ -14,7 +14,7 @@
 // clang-format on
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::vector<std::uint8_t> encode_jpeg(int w, int h, int components) {
   jpeg_compress_struct c;

@@ -6,7 +6,7 @@
 #include "aclight/polygon.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // A unit square in z = 0, corners counter-clockwise seen from +z, vertex i with UV sets
 // (i, 0) and (i, 10) and normal (0, 0, 1).

@@ -10,7 +10,7 @@
 #include "support/cli_runner.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using nlohmann::json;
 

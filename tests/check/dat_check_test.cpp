@@ -13,7 +13,7 @@
 #include "check/check_fixtures.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using test::Expected;
 using test::Record;

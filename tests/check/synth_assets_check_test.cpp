@@ -14,7 +14,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 struct Expect {
   std::size_t count = 0;

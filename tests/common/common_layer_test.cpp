@@ -11,7 +11,7 @@
 #include "common/hex.hpp"
 
 namespace aclight::detail {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(Bytes, LittleEndianOrder) {
   const std::uint8_t b[8] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08};

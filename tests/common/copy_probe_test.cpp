@@ -10,7 +10,7 @@
 #include <vector>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::vector<std::uint8_t> pattern(std::size_t n) {
   std::vector<std::uint8_t> v(n);

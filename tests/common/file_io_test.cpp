@@ -11,7 +11,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::vector<std::uint8_t> filled(std::size_t n, std::uint8_t v) {
   return std::vector<std::uint8_t>(n, v);

@@ -10,7 +10,7 @@
 #include <vector>
 
 namespace aclight::detail {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(ParallelChunks, EveryIndexOnceAndProgressOnTheCaller) {
   for (const std::size_t n :

@@ -4,6 +4,7 @@
 
 #include "aclight/result.hpp"
 #include "aclight/types.hpp"
+#include "common/check.hpp"
 
 namespace aclight {
 
@@ -37,7 +38,7 @@ TEST(Color8, ByteToFloatFactorIsRetailBits) {
 
 }  // namespace aclight
 
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 aclight::Result<int> half_of_even(int v) {
   if (v % 2) return aclight::Error{aclight::ErrorCode::kBadValue, std::to_string(v) + " is odd"};
@@ -55,8 +56,6 @@ aclight::Status check_even(int v) {
   return {};
 }
 
-}  // namespace
-
 TEST(ResultMacros, TryAssignPassesValuesAndReturnsTheFirstError) {
   EXPECT_EQ(*quarter(12), 3);
   auto r = quarter(6);  // 6 -> 3, then 3 is odd
@@ -72,13 +71,11 @@ TEST(ResultMacros, TryReturnsTheErrorFromAStatusFunction) {
   EXPECT_EQ(s.error().message, "5 is odd");
 }
 
-#include "common/check.hpp"
-
-namespace {
 void needs_four(int n) { ACLIGHT_CHECK(n == 4, "n must be four"); }
-}  // namespace
 
 TEST(CheckDeathTest, AViolatedPreconditionAbortsWithItsMessage) {
   needs_four(4);
   EXPECT_DEATH(needs_four(3), "precondition failed in needs_four .*n == 4: n must be four");
 }
+
+}  // namespace ACLIGHT_TEST_LOCAL

@@ -9,7 +9,7 @@
 #include "common/parallel.hpp"
 
 namespace aclight::detail {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(ThreadPool, EveryTaskOnceAcrossManyBatches) {
   ThreadPool pool(3);

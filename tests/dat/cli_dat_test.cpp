@@ -13,7 +13,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 class CliDat : public ::testing::Test {
  protected:

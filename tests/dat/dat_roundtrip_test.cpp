@@ -8,7 +8,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using test::TempDir;
 
@@ -235,7 +235,7 @@ TEST(DatRoundTrip, SyntheticWorldSmall) {
 }  // namespace aclight
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(DatRoundTrip, WholeSyntheticWorld) {
   // 255 x 255 = 65,025 landblocks: more than 62^2 - 1 = 3843, so the tree has 3 levels.

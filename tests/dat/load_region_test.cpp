@@ -9,7 +9,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(LoadRegion, EveryKindOfArgument) {
   test::TempDir dir;

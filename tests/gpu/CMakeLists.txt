@@ -5,8 +5,7 @@ if(TARGET aclight_gl)
     gl_fog_test.cpp gl_lod_test.cpp gl_sky_pass_test.cpp gl_objects_test.cpp gl_scene_cli_test.cpp
     scene_test_assets.cpp gl_terrain_texture_test.cpp)
   target_link_libraries(test_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
-  aclight_sanitizer_build_at_O0(test_gl)
-  target_include_directories(test_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  aclight_test_program(test_gl)
   target_compile_definitions(test_gl PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ACLIGHT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   if(TARGET aclight_cli)

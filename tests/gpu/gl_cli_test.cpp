@@ -11,7 +11,7 @@
 #include "support/cli_runner.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 #ifdef ACLIGHT_CLI
 // The exit code of `aclight ARGS` (tests/support/cli_runner.hpp).

@@ -10,7 +10,7 @@
 #include "gpu/gl_test_support.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 SceneLightingUbo fog_ubo(float start, float end) {
   AtmosphereSnapshot s;

@@ -12,7 +12,7 @@
 #include "gpu/gl_test_support.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(GlLodTests, RingsAreLitFromTheirCoarseNormals) {
   ACLIGHT_REQUIRE_GL(ctx);

@@ -15,7 +15,7 @@
 #include "gpu/scene_test_assets.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 AtmosphereSnapshot test_snapshot() {
   AtmosphereSnapshot s;

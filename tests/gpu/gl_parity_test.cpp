@@ -1,14 +1,16 @@
 // Parity on the real driver: the vertex stage's outputs, read back by transform feedback, are
 // bit-identical to light_vertices (issue 5) for retail-terrain (terrain.vert) and retail-object
-// (mesh.vert, mesh_instanced.vert), over >= 100,000 random normals and >= 50 random states.
+// (mesh.vert, mesh_instanced.vert), over >= 100,000 random normals and >= 50 random states (the
+// sanitizer build runs a tenth of the states, tests/support/sanitizer_build.hpp).
 #include <bit>
 #include <cmath>
 #include <random>
 
 #include "gpu/gl_test_support.hpp"
+#include "support/sanitizer_build.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::vector<Vec3> random_normals(std::mt19937& rng, std::size_t n) {
   std::normal_distribution<float> g(0.0f, 1.0f);
@@ -96,12 +98,14 @@ void run_parity(GlContext& ctx, ProgramKind kind, LightingModelKind model_kind, 
 
 TEST(GlParityTests, RetailTerrainBitIdentical) {
   ACLIGHT_REQUIRE_GL(ctx);
-  run_parity(*ctx, ProgramKind::kTerrain, LightingModelKind::kRetailTerrain, 50, 100000);
+  run_parity(*ctx, ProgramKind::kTerrain, LightingModelKind::kRetailTerrain,
+             static_cast<int>(test::sweep_count(50, 10)), 100000);
 }
 
 TEST(GlParityTests, RetailObjectBitIdentical) {
   ACLIGHT_REQUIRE_GL(ctx);
-  run_parity(*ctx, ProgramKind::kMesh, LightingModelKind::kRetailObject, 50, 100000);
+  run_parity(*ctx, ProgramKind::kMesh, LightingModelKind::kRetailObject,
+             static_cast<int>(test::sweep_count(50, 10)), 100000);
 }
 
 TEST(GlParityTests, RetailObjectInstancedBitIdentical) {
@@ -122,7 +126,7 @@ TEST(GlParityTests, OtherPresetsBitIdentical) {
 }  // namespace aclight
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(GlParityTests, ReservedSlotsAreNotRead) {
   // lights[1..7] of SceneLighting are reserved: indoor lights go through the interior program's

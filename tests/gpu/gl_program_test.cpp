@@ -2,7 +2,7 @@
 #include "gpu/gl_test_support.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(GlProgramTests, ContextIsHeadlessCore33) {
   ACLIGHT_REQUIRE_GL(ctx);

@@ -12,7 +12,7 @@
 #include "gpu/gl_test_support.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 AtmosphereSnapshot low_sun_snapshot() {
   // A low, coloured sun so that slopes differ strongly in colour.

@@ -8,7 +8,7 @@
 #include "support/cli_runner.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 #ifdef ACLIGHT_CLI
 class GlSceneCli : public ::testing::Test {

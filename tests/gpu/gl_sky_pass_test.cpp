@@ -10,7 +10,7 @@
 #include "gpu/scene_test_assets.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // The frame's lighting: sun S = 0.5·(0, 0.6, −0.8) (toward the light; dir_bright 0.5) with
 // colour (200, 180, 160); object ambient intensity 0.5 with colour (40, 60, 80). The square's

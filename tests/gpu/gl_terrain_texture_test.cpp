@@ -27,7 +27,7 @@
 #include "gpu/gl_test_support.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // The region's TexMerge at base_tex_size 32 (N = 32 at full resolution), and its synthetic
 // images in memory.

@@ -7,7 +7,7 @@
 #include "aclight/image_diff.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 struct Pair {
   Lab x, y;

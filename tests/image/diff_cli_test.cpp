@@ -12,7 +12,7 @@
 #include "support/cli_runner.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

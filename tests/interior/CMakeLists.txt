@@ -12,8 +12,7 @@ if(TARGET aclight_gl)
   # device. Leak detection as for tests/gpu (docs/gpu.md "Sanitizer build and llvmpipe").
   add_executable(test_interior_gl interior_gl_test.cpp interior_cells_gl_test.cpp)
   target_link_libraries(test_interior_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
-  aclight_sanitizer_build_at_O0(test_interior_gl)
-  target_include_directories(test_interior_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  aclight_test_program(test_interior_gl)
   target_compile_definitions(test_interior_gl PRIVATE ACLIGHT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
                                                      ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(ACLIGHT_SANITIZE)

@@ -15,7 +15,7 @@
 #include "lighting/light_kernels.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 struct Mesh {
   std::vector<Vec3> positions, normals;

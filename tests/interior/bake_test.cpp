@@ -11,7 +11,7 @@
 #include "aclight/static_light_bake.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 StaticLight point(Vec3 at, Vec3 color, float intensity, float falloff) {
   StaticLight l;

@@ -8,7 +8,7 @@
 #include <cmath>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(WorldAmbient, EnclosedCellRedOnlyAndAll) {
   // SetWorldAmbientLight(0.2f, 0xFFFFFFFF): v = (1, 1, 1); red only: v.r = f(1·0.2f) = 0.2f;

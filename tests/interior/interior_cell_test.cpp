@@ -19,7 +19,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // The worked example of docs/interior.md "The static-light bake": a vertex facing a point light
 // 2 away, falloff 5, intensity 1: dist² = 4, dist = 2 < range 6.5; s = (2 + 0.5·2)/1.5 = 2;

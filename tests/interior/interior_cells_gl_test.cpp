@@ -18,7 +18,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // The floor of cell 0x12340100 covers landblock x 10 … 20, y 30 … 40 at z = 5; vertex 0, baked
 // (44, 26, 13) (interior_cell_test.cpp), is its corner (20, 30). An orthographic top view of

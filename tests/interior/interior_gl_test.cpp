@@ -20,7 +20,7 @@
 #include "interior/corridor.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::int64_t ulps(float a, float b) {
   const auto ord = [](float f) {

@@ -5,7 +5,7 @@
 #include "aclight/light_slots.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 StaticLight at(float x, float y, float z) {
   StaticLight l;

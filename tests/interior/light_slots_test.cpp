@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 SlotLight st(std::uint32_t id) {
   return SlotLight{LightClass::kStatic, id};

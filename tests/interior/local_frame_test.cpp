@@ -7,7 +7,7 @@
 #include "aclight/static_light.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // 180° about +z: q = (w, x, y, z) = (0, 0, 0, 1). Frame::cache gives m0 = 1 − 2(y² + z²) = −1,
 // m4 = 1 − 2(x² + z²) = −1, m8 = 1, every other element 0: (x, y, z) → (−x, −y, z), exactly.

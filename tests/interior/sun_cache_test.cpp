@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 FrameLighting sun(float x, float r) {
   FrameLighting f;

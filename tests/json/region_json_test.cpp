@@ -7,7 +7,7 @@
 #include "aclight/synthetic.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // The example of docs/dat.md "Region JSON", with the height table filled in (i * 2).
 std::string design_example() {

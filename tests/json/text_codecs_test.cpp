@@ -7,7 +7,7 @@
 #include "aclight/json.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(FloatShortest, KnownValues) {
   EXPECT_EQ(format_float_shortest(0.16f), "0.16");

@@ -17,7 +17,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::uint16_t word(std::uint32_t type, std::uint32_t road = 0) {
   return static_cast<std::uint16_t>((type << 2) | road);

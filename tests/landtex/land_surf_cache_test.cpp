@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 constexpr std::uint32_t kTex = 0x05000D00u;
 

@@ -8,7 +8,7 @@
 #include "landtex/dereth_tex_merge.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 constexpr std::uint32_t kGrass = 1, kDirt = 8;  // Grassland, PatchyDirt
 

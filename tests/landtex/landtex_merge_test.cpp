@@ -11,7 +11,7 @@
 #include "landtex/dereth_tex_merge.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 struct Bgr {
   std::uint8_t b, g, r;

@@ -14,7 +14,7 @@
 #include "aclight/texture.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 std::shared_ptr<DatTerrainImages> builtin_images(const Region& r) {
   auto records = std::make_shared<std::map<std::uint32_t, std::vector<std::uint8_t>>>();

@@ -8,7 +8,7 @@
 #include "aclight/texture.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 struct Records {
   std::map<std::uint32_t, std::vector<std::uint8_t>> by_id;

@@ -13,9 +13,10 @@
 
 #include "aclight/lighting.hpp"
 #include "lighting/light_kernels.hpp"
+#include "support/sanitizer_build.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 namespace k = lighting_kernels;
 
@@ -258,14 +259,15 @@ TEST_F(BatchPerTarget, LargeBatchesThreadedAndStreamed) {
   });
 }
 
-// Every packed-normal bit pattern of the low 24 bits, against unpack_normal + light_vertex.
+// Every packed-normal bit pattern of the low 24 bits, against unpack_normal + light_vertex (the
+// sanitizer build: every 16th high byte, tests/support/sanitizer_build.hpp).
 TEST_F(BatchPerTarget, EveryPackedNormal) {
   Rng rng(5);
   const FrameLighting f = rng.frame();
   std::vector<std::uint32_t> in(1 << 16);
   std::vector<Rgb> out(in.size()), want(in.size());
   for_each_target([&](const std::string&) {
-    for (std::uint32_t hi = 0; hi < 256; ++hi) {
+    for (std::uint32_t hi = 0; hi < 256; hi += test::sweep_step(16)) {
       for (std::uint32_t lo = 0; lo < in.size(); ++lo) in[lo] = (hi << 16) | lo | (lo << 24);
       light_vertices_packed(f, in, out, {.threads = 1});
       for (std::size_t i = 0; i < in.size(); ++i) want[i] = light_vertex(f, unpack_normal(in[i]));
@@ -279,7 +281,8 @@ TEST_F(BatchPerTarget, EveryPackedNormal) {
 // against to_byte on every target, for every float within 2048 ulps of each k/255 and every
 // 13th float of [2^-9, 1] and every 4099th below: with sun = (1, 0, 0), sun_rgb = 1,
 // ambient = 0 and normal (c, 0, 0), light_vertex gives exactly c (c·1 + (0·0 + 0·0) = c), so
-// the kernel's byte must be to_byte(c). Also c above 1 and negative c.
+// the kernel's byte must be to_byte(c). Also c above 1 and negative c. The sanitizer build takes
+// every 16th of the strided floats and every 16th float of each window.
 TEST_F(BatchPerTarget, SimdBytesMatchToByte) {
   FrameLighting f;
   f.sun = Vec3{1.0f, 0.0f, 0.0f};
@@ -293,11 +296,12 @@ TEST_F(BatchPerTarget, SimdBytesMatchToByte) {
   const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
   const std::uint32_t low = std::bit_cast<std::uint32_t>(1.0f / 512.0f);
   std::vector<float> x, zero;
-  for (std::uint32_t b = 0; b < low; b += 4099) x.push_back(std::bit_cast<float>(b));
-  for (std::uint32_t b = low; b <= one; b += 13) x.push_back(std::bit_cast<float>(b));
+  const auto thin = static_cast<std::uint32_t>(test::sweep_step(16));
+  for (std::uint32_t b = 0; b < low; b += 4099 * thin) x.push_back(std::bit_cast<float>(b));
+  for (std::uint32_t b = low; b <= one; b += 13 * thin) x.push_back(std::bit_cast<float>(b));
   for (int k = 1; k <= 255; ++k) {
     const std::uint32_t mid = std::bit_cast<std::uint32_t>(static_cast<float>(k) / 255.0f);
-    for (std::uint32_t b = mid - 2048; b <= mid + 2048 && b <= one; ++b) {
+    for (std::uint32_t b = mid - 2048; b <= mid + 2048 && b <= one; b += thin) {
       x.push_back(std::bit_cast<float>(b));
     }
   }

@@ -9,7 +9,7 @@
 #include "aclight/lighting.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 float from_bits(std::uint32_t b) {
   return std::bit_cast<float>(b);

@@ -12,9 +12,10 @@
 #include <random>
 
 #include "aclight/lighting.hpp"
+#include "support/sanitizer_build.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 struct X87Terrain {
   double sr, sg, sb, AR, AG, AB;
@@ -112,7 +113,8 @@ Stats measure(std::uint64_t seed, std::size_t frames, std::size_t per_frame) {
 }
 
 TEST(Precision, FloatVersusX87DoubleRetailTerrain) {
-  const Stats st = measure(20261214, 4000, 1000);  // 4 million vertices, 4000 states
+  // 4 million vertices, 4000 states (the sanitizer build: 400 states, 400,000 vertices).
+  const Stats st = measure(20261214, test::sweep_count(4000, 10), 1000);
   std::printf(
       "  %llu vertices: %llu channels differ (max %u ulps; %u ulps for outputs >= 1/256; max "
       "abs %.3g = %.3f·2^-24), %llu bytes differ (max %d)\n",

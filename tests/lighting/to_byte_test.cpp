@@ -11,7 +11,7 @@
 #include "aclight/lighting.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 int reference_byte(float c) {
   if (!(c > 0.0f)) return 0;  // NaN, -0, negatives

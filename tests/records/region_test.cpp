@@ -6,7 +6,7 @@
 #include "records/le_bytes.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using test::LeBytes;
 

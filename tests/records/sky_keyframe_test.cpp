@@ -3,7 +3,7 @@
 #include "aclight/region.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(SkyKeyframe, ConvertTimeOfDay_ExposesAmbBrightScalar) {
   SkyTimeOfDay tod;

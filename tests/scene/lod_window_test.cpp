@@ -11,7 +11,7 @@
 #include "aclight/synthetic.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(LodWindow, RingPolySizes) {
   const std::vector<LodBlock> w = lod_window(100, 120);

@@ -10,7 +10,7 @@
 #include "aclight/scene_sky.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 constexpr double kPi = 3.14159265358979323846;
 

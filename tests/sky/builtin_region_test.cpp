@@ -8,7 +8,7 @@
 #include "sky/fixtures.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(BuiltinRegion, CalendarIsDereth) {
   const Region& r = builtin_region();

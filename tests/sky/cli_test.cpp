@@ -16,7 +16,7 @@
 #include "support/cli_runner.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 float as_float(const nlohmann::json& j) {
   return static_cast<float>(j.get<double>());

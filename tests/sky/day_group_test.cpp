@@ -7,7 +7,7 @@
 #include "aclight/sky.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 TEST(DayGroup, SpecTestVectors) {
   // SkyDesc::CalcPresentDayGroup (docs/sky.md "Day groups, brackets, lerps"): (d, P, Y, n) → x, g.

@@ -6,7 +6,7 @@
 #include "sky/fixtures.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using test::bits;
 using test::sunny_group;

@@ -10,7 +10,7 @@
 #include "sky/fixtures.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using test::region_with;
 using test::sunny_group;

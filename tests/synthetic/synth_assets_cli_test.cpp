@@ -1,12 +1,15 @@
 // `aclight synth assets -o DIR` run as a user would, then `aclight ls` walked over both dats: `show
 // --json` on every record (the show contract of docs/assets.md: "type", "id" and the keys of the
 // type), `extract --png` on every texture record and `extract -o` on every record, checked against
-// what the generator wrote (docs/assets.md "Synthetic assets").
+// what the generator wrote (docs/assets.md "Synthetic assets"). The sanitizer build runs the CLI
+// on the first four records of each type and on every 8th record for the extract sweeps
+// (tests/support/sanitizer_build.hpp): the same code paths, a fraction of the process starts.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -22,10 +25,11 @@
 #include "aclight/synthetic_assets.hpp"
 #include "aclight/texture.hpp"
 #include "support/cli_runner.hpp"
+#include "support/sanitizer_build.hpp"
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 using Json = nlohmann::ordered_json;
 
@@ -65,10 +69,12 @@ TEST_F(SynthAssetsCli, ShowPrintsEveryRecordWithTheContractKeys) {
     const DatKind kind = dat_kind_of_data_set(file->header().data_set);
     const auto ids = ls(dat);
     ASSERT_EQ(ids.size(), file->entries()->size());
+    std::map<AssetType, std::size_t> shown;
     for (std::uint32_t id : ids) {
+      const AssetType type = asset_type_of(id, kind);
+      if (test::kSanitizerBuild && shown[type]++ >= 4) continue;
       const Json j = show(dat, id);
       const auto bytes = *file->read(id);
-      const AssetType type = asset_type_of(id, kind);
       ASSERT_EQ(j["type"], asset_type_name(type)) << format_record_id(id);
       EXPECT_EQ(j.begin().key(), "type");
       EXPECT_EQ(j["id"], format_record_id(id));
@@ -176,9 +182,10 @@ TEST_F(SynthAssetsCli, ShowValuesWorkedOutByHand) {
 TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
   auto file = DatFile::open(portal_);
   ASSERT_TRUE(file.ok());
-  std::size_t count = 0;
+  std::size_t count = 0, listed = 0;
   for (const char* type : {"render_surface", "surface_texture", "surface"}) {
     for (std::uint32_t id : ls(portal_, type)) {
+      if (listed++ % test::sweep_step(8) != 0) continue;
       const std::string png = dir_.file("t.png");
       const test::CliRun r =
           test::run_cli("extract " + portal_ + " " + format_record_id(id) + " --png " + png);
@@ -201,7 +208,8 @@ TEST_F(SynthAssetsCli, EveryTextureRecordExtractsToAPng) {
     }
   }
   // The 17 asset textures and the 41 terrain images (aclight/synthetic_assets.hpp).
-  EXPECT_EQ(count, 58u + 58u + 19u);
+  EXPECT_EQ(listed, 58u + 58u + 19u);
+  EXPECT_EQ(count, (listed + test::sweep_step(8) - 1) / test::sweep_step(8));
   // The green moon's P8 texel (0, 0) is index 0: transparent through its clipmap Surface, palette
   // entry 0 with the alpha forced to 255 as a bare RenderSurface.
   const std::string png = dir_.file("moon.png");
@@ -215,7 +223,9 @@ TEST_F(SynthAssetsCli, EveryRecordExtractsItsBytes) {
   for (const std::string& dat : {portal_, cell_}) {
     auto file = DatFile::open(dat);
     ASSERT_TRUE(file.ok());
-    for (std::uint32_t id : ls(dat)) {
+    const auto ids = ls(dat);
+    for (std::size_t i = 0; i < ids.size(); i += test::sweep_step(8)) {
+      const std::uint32_t id = ids[i];
       const std::string out = dir_.file("rec.bin");
       const test::CliRun r =
           test::run_cli("extract " + dat + " " + format_record_id(id) + " -o " + out);

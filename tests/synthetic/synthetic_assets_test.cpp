@@ -28,7 +28,7 @@
 #include "support/temp_dir.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // FNV-1a, 64 bits.
 std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {

@@ -10,7 +10,7 @@
 #include "aclight/landblock.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // FNV-1a, 64 bits: offset basis 0xCBF29CE484222325, prime 0x100000001B3.
 std::uint64_t fnv1a(std::uint64_t h, std::span<const std::uint8_t> bytes) {

@@ -12,7 +12,7 @@
 #include <cstdint>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 // H[i] = 2·i, exact in float; every case below uses it.
 std::array<float, 256> table_2i() {

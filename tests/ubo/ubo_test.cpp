@@ -8,7 +8,7 @@
 #include <cstring>
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 AtmosphereSnapshot noonish(float amb_bright) {
   AtmosphereSnapshot s;

@@ -14,7 +14,7 @@
 
 #include "support/cli_runner.hpp"
 
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

@@ -15,7 +15,7 @@
 #include "aclight/world.hpp"
 
 namespace aclight {
-namespace {
+namespace ACLIGHT_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 
