@@ -83,8 +83,10 @@ ACLIGHT_API uint32_t aclight_version_number(void);
  * aclight call on that thread. Never NULL. */
 ACLIGHT_API const char* aclight_last_error(void);
 
-/* Opens a REGION: a client_portal.dat path (record 0x13000000), a region JSON path, or the word
- * "builtin" (the embedded default). *out is set only on success; free it with
+/* Opens a REGION: a client_portal.dat path (record 0x13000000), a region JSON path (read strictly:
+ * an unknown or missing key is an error naming its JSON path), a raw Region record, or the word
+ * "builtin" (the embedded default). A directory, an empty file or other content (a PNG, ...) is an
+ * error saying what the path is and what was expected. *out is set only on success; free it with
  * aclight_region_close. */
 ACLIGHT_API aclight_status aclight_region_open(const char* path_or_builtin, aclight_region** out);
 ACLIGHT_API void aclight_region_close(aclight_region* region);
@@ -92,7 +94,9 @@ ACLIGHT_API void aclight_region_close(aclight_region* region);
 ACLIGHT_API int aclight_region_day_group_count(const aclight_region* region);
 
 /* The lighting at day fraction t of day group `day_group`, as a light tick computes it (minimum
- * ambient applied, no override). day_group -1: the group of day 0 of the region's zero year. */
+ * ambient applied, no override). day_group -1: the group of day 0 of the region's zero year.
+ * t must be finite and within [0, 1]; otherwise ACLIGHT_ERROR, aclight_last_error() naming t and
+ * the range, and *out untouched. */
 ACLIGHT_API aclight_status aclight_sky_at(const aclight_region* region, int day_group, float t,
                                           aclight_lighting* out);
 /* The lighting at server time `server_seconds`, through the region's calendar (day group and day

@@ -24,11 +24,22 @@
 
 namespace aclight {
 
-// Parses region JSON. Missing fields take the Region struct's defaults; wrong types, values out
-// of range, version != 3, a parts_mask that disagrees with the presence of "sky", a
-// land_height_table that is not 256 long, or a replace whose object_index is out of range are
-// errors naming the JSON path.
-ACLIGHT_API Result<Region> region_from_json(std::string_view text);
+// How region JSON is read (docs/dat.md "Strict and lenient reading").
+struct RegionJsonOptions {
+  // false (strict, the default): an unknown key, or a missing scalar key that region_to_json
+  // writes, is an error naming its JSON path (e.g. "sky.day_groups[0].sky_times[2].amb_colour:
+  // unknown key"). Arrays and the parts sky/sound/scene/terrain, parts_mask and tail may be
+  // absent; "aclight_sample" is a note, ignored anywhere. true (lenient): missing fields take the
+  // Region struct's defaults and unknown keys are ignored.
+  bool lenient = false;
+};
+
+// Parses region JSON. Wrong types, values out of range, version != 3, a parts_mask that disagrees
+// with the presence of "sky", a land_height_table that is not 256 long, a replace whose
+// object_index is out of range and (strict) unknown or missing keys are errors naming the JSON
+// path.
+ACLIGHT_API Result<Region> region_from_json(std::string_view text,
+                                            const RegionJsonOptions& options = {});
 
 // Writes region JSON. indent < 0 writes one line; otherwise `indent` spaces per level.
 ACLIGHT_API std::string region_to_json(const Region& region, int indent = 2);

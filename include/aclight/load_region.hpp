@@ -6,6 +6,7 @@
 #include <string>
 
 #include "aclight/export.hpp"
+#include "aclight/json.hpp"
 #include "aclight/region.hpp"
 #include "aclight/result.hpp"
 
@@ -18,7 +19,11 @@ namespace aclight {
 ACLIGHT_API const Region& builtin_region();
 
 // Loads a REGION argument, decided by content, not by name: the word "builtin", a
-// client_portal.dat path (record 0x13000000), a raw Region record, or a region JSON path.
-ACLIGHT_API Result<Region> load_region(const std::string& path_or_builtin);
+// client_portal.dat path (record 0x13000000), a raw Region record, or a region JSON path (read
+// strictly unless json.lenient, json.hpp). What is none of these is an error saying what it is
+// and what was expected (docs/dat.md "What a REGION argument may be"): a missing path or a
+// directory (kIo), an empty file (kTruncated), other content such as a PNG (kBadMagic).
+ACLIGHT_API Result<Region> load_region(const std::string& path_or_builtin,
+                                       const RegionJsonOptions& json = {});
 
 }  // namespace aclight

@@ -1,6 +1,7 @@
 // C API: regions and the sky at a moment (snapshot_at, SkyDesc, LScape::set_landscape_lighting,
 // docs/sky.md "Day groups, brackets, lerps", "SkyClock").
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -40,6 +41,14 @@ aclight_status aclight_sky_at(const aclight_region* region, int day_group, float
     if (region == nullptr) return fail("aclight_sky_at", "region is NULL");
     if (out == nullptr) return fail("aclight_sky_at", "out is NULL");
     if (!std::isfinite(t)) return fail("aclight_sky_at", "t is not a finite number");
+    // A day fraction: the keyframes cover [0, 1] (SkyDesc::GetLighting, docs/sky.md "Day groups,
+    // brackets, lerps"); outside it the lerp extrapolates and the colour bytes wrap.
+    if (!(t >= 0.0f && t <= 1.0f)) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.9g", static_cast<double>(t));
+      return fail("aclight_sky_at",
+                  std::string("t ") + text + " is outside the day fraction range [0, 1]");
+    }
     if (day_group < -1) {
       return fail("aclight_sky_at",
                   "day_group " + std::to_string(day_group) + " is invalid (-1 or a group index)");

@@ -8,7 +8,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 namespace aclight {
 
@@ -48,6 +50,15 @@ Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> 
 }
 
 Result<std::vector<std::uint8_t>> read_file(const std::string& path) {
+  // A directory opens as a stream on Linux and "sizes" as a huge number: refuse it by name.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::is_directory(st)) {
+    return Error{ErrorCode::kIo, path + ": is a directory, not a file"};
+  }
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    return Error{ErrorCode::kIo, path + ": not a regular file"};
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{ErrorCode::kIo, path + ": cannot open: " + std::strerror(errno)};
   in.seekg(0, std::ios::end);

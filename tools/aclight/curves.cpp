@@ -31,6 +31,7 @@ struct CurvesArgs {
   std::string time;
   std::string output;
   int width = 1400;
+  bool lenient = false;
 };
 
 struct Sample {
@@ -379,9 +380,6 @@ Result<CurvesPng> curves_png(const Region& region, const Moment& base, int width
 inline namespace ACLIGHT_FILE_LOCAL {
 
 int run_curves(const CurvesArgs& args) {
-  Result<Region> region_r = load_region_arg(args.region);
-  if (!region_r) return fail(region_r.error());
-  const Region& region = *region_r;
   Moment base;
   if (!args.group.empty()) {
     MomentArgs ma;
@@ -392,11 +390,14 @@ int run_curves(const CurvesArgs& args) {
     base.group = m->group;
   }
   if (!args.time.empty()) {
-    const std::optional<double> s = parse_double(args.time);
-    if (!s) return fail_usage("--time: '" + args.time + "' is not a finite number");
+    Result<double> s = parse_server_time(args.time);
+    if (!s) return fail_usage(s.error());
     base.server_seconds = *s;
   }
   if (args.width < 600 || args.width > 8000) return fail_usage("--width must be in [600, 8000]");
+  Result<Region> region_r = load_region_arg(args.region, args.lenient);
+  if (!region_r) return fail(region_r.error());
+  const Region& region = *region_r;
 
   Result<CurvesPng> png = curves_png(region, base, args.width);
   if (!png) return fail(png.error());
@@ -418,6 +419,7 @@ CommandRegistrar reg{
       app.add_option("--time", args->time, "server seconds whose calendar day picks the day group");
       app.add_option("-o,--output", args->output, "output PNG file")->required();
       app.add_option("--width", args->width, "image width in pixels (600..8000)");
+      add_lenient_flag(app, args->lenient);
       return [args] { return run_curves(*args); };
     }};
 

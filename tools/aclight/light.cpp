@@ -20,6 +20,7 @@ struct LightArgs {
   std::string normal;
   std::string model;
   bool json = false;
+  bool lenient = false;
 };
 
 std::optional<Vec3> parse_vec3(const std::string& text) {
@@ -50,7 +51,7 @@ int run_light(const LightArgs& args) {
       names += (names.empty() ? "" : ", ") + std::string(n);
     return fail_usage("--model: unknown model '" + args.model + "' (one of: " + names + ")");
   }
-  Result<Region> region = load_region_arg(args.region);
+  Result<Region> region = load_region_arg(args.region, args.lenient);
   if (!region) return fail(region.error());
   Result<AtmosphereSnapshot> snap = snapshot_at(*region, *moment);
   if (!snap) return fail(snap.error());
@@ -87,6 +88,7 @@ CommandRegistrar reg{
                      "legacy-terrain, legacy-mesh, legacy-sky")
           ->required();
       app.add_flag("--json", args->json, "print one JSON object");
+      add_lenient_flag(app, args->lenient);
       return [args] { return run_light(*args); };
     }};
 

@@ -45,17 +45,40 @@ std::optional<float> parse_float(const std::string& text) {
   return v;
 }
 
+Result<float> parse_day_fraction(const std::string& text, const std::string& option) {
+  const std::optional<float> v = parse_float(text);
+  if (!v) return Error{ErrorCode::kParse, option + ": '" + text + "' is not a finite number"};
+  // SkyDesc::GetLighting brackets t among keyframes in [0, 1] (docs/sky.md "Day groups,
+  // brackets, lerps"); outside it the lerp extrapolates and colour bytes wrap.
+  if (!(*v >= 0.0f && *v <= 1.0f)) {
+    return Error{ErrorCode::kBadValue,
+                 option + ": " + text + " is outside the day fraction range [0, 1]"};
+  }
+  return *v;
+}
+
+Result<double> parse_server_time(const std::string& text, const std::string& option) {
+  const std::optional<double> v = parse_double(text);
+  if (!v) return Error{ErrorCode::kParse, option + ": '" + text + "' is not a finite number"};
+  if (!(std::fabs(*v) <= kMaxServerSeconds)) {
+    return Error{ErrorCode::kBadValue,
+                 option + ": " + text + " is outside the server time range [-1e12, 1e12] seconds"};
+  }
+  return *v;
+}
+
+void add_lenient_flag(CLI::App& app, bool& lenient) {
+  app.add_flag("--lenient", lenient,
+               "region JSON: missing keys take their defaults, unknown keys are ignored");
+}
+
 Result<Moment> to_moment(const MomentArgs& args) {
   Moment m;
   if (!args.time.empty()) {
-    const std::optional<double> v = parse_double(args.time);
-    if (!v) return Error{ErrorCode::kParse, "--time: '" + args.time + "' is not a finite number"};
-    m.server_seconds = *v;
+    ACLIGHT_TRY_ASSIGN(m.server_seconds, parse_server_time(args.time));
   }
   if (!args.t.empty()) {
-    const std::optional<float> v = parse_float(args.t);
-    if (!v) return Error{ErrorCode::kParse, "--t: '" + args.t + "' is not a finite number"};
-    m.t = *v;
+    ACLIGHT_TRY_ASSIGN(m.t, parse_day_fraction(args.t));
   }
   if (!m.server_seconds && !m.t) return Error{ErrorCode::kParse, "give --time S or --t F"};
   if (!args.group.empty()) {

@@ -29,6 +29,20 @@ Result<Moment> to_moment(const MomentArgs& args);
 int fail_usage(const Error& error);
 int fail_usage(const std::string& message);
 
+// The largest |server time| the CLI accepts, in seconds (docs/sky.md "Command line"): about 31,700
+// Earth years, 364,000 Dereth years, so the calendar's year stays far inside its 32-bit integer
+// and a double still resolves the time to 0.00013 s (GameTime::CalcDayBegin).
+inline constexpr double kMaxServerSeconds = 1e12;
+
+// --t: a finite number in [0, 1] (the day fraction the keyframes cover); --time: a finite number
+// with |S| <= kMaxServerSeconds. Errors name the option and the range (usage errors).
+Result<float> parse_day_fraction(const std::string& text, const std::string& option = "--t");
+Result<double> parse_server_time(const std::string& text, const std::string& option = "--time");
+
+// Adds --lenient (region JSON: missing keys take defaults, unknown keys are ignored; json.hpp
+// RegionJsonOptions) to a subcommand that reads REGION.
+void add_lenient_flag(CLI::App& app, bool& lenient);
+
 // Parses a finite number, the whole string; nullopt otherwise.
 std::optional<double> parse_double(const std::string& text);
 std::optional<float> parse_float(const std::string& text);

@@ -1,11 +1,13 @@
-// `aclight region REGION [--json]` and `aclight region REGION --encode -o FILE`. REGION is a
-// client_portal.dat (record 0x13000000), a region JSON, a raw Region record, or the word `builtin`.
-// --json prints the whole region in the schema of docs/dat.md "Region JSON"; --encode writes the
-// binary Region record (what a portal dat would hold at 0x13000000).
+// `aclight region REGION [--json] [-o FILE]` and `aclight region REGION --encode -o FILE`. REGION
+// is a client_portal.dat (record 0x13000000), a region JSON, a raw Region record, or the word
+// `builtin`. --json prints the whole region in the schema of docs/dat.md "Region JSON"; -o FILE
+// writes that JSON to FILE instead; --encode writes the binary Region record (what a portal dat
+// would hold at 0x13000000).
 #include "aclight/region.hpp"
 
 #include <iostream>
 #include <memory>
+#include <span>
 
 #include "aclight/dat.hpp"
 #include "aclight/file_io.hpp"
@@ -13,6 +15,7 @@
 #include "aclight/load_region.hpp"
 #include "aclight/record_id.hpp"
 #include "command.hpp"
+#include "moment.hpp"
 
 inline namespace ACLIGHT_FILE_LOCAL {
 
@@ -20,6 +23,7 @@ struct Args {
   std::string region;
   bool json = false;
   bool encode = false;
+  bool lenient = false;
   std::string out;
 };
 
@@ -72,8 +76,16 @@ int run(const Args& a) {
     std::cerr << "aclight: region: --encode needs -o FILE\n";
     return 2;
   }
-  auto region = aclight::load_region(a.region);
+  auto region = aclight::load_region(a.region, aclight::RegionJsonOptions{a.lenient});
   if (!region) return aclight::cli::fail(region.error());
+  if (!a.encode && !a.out.empty()) {
+    const std::string text = aclight::region_to_json(*region) + "\n";
+    aclight::Status s = aclight::write_file_atomic(
+        a.out, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    if (!s) return aclight::cli::fail(s.error());
+    std::cerr << "aclight: wrote " << text.size() << " bytes (region JSON) to " << a.out << "\n";
+    return 0;
+  }
   if (a.encode) {
     auto bytes = aclight::encode_region(*region);
     aclight::Status s = aclight::write_file_atomic(a.out, bytes);
@@ -95,7 +107,9 @@ aclight::cli::CommandRegistrar reg{
       app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
       app.add_flag("--json", a->json, "print the whole region as JSON");
       app.add_flag("--encode", a->encode, "write the binary Region record to -o FILE");
-      app.add_option("-o,--output", a->out, "output file for --encode");
+      app.add_option("-o,--output", a->out,
+                     "write the region JSON (the record with --encode) to FILE");
+      aclight::cli::add_lenient_flag(app, a->lenient);
       return aclight::cli::Runner{[a] { return run(*a); }};
     }};
 

@@ -29,6 +29,7 @@ inline namespace ACLIGHT_FILE_LOCAL {
 struct Args {
   std::vector<std::string> positional;
   bool synthetic = false;
+  bool lenient = false;
   aclight::cli::MomentArgs moment;
   unsigned threads = 0;
   std::string output;
@@ -83,7 +84,7 @@ int run(const Args& args) {
     return 2;
   }
   const std::string& region_arg = args.positional.back();
-  auto region = aclight::load_region(region_arg);
+  auto region = aclight::load_region(region_arg, aclight::RegionJsonOptions{args.lenient});
   if (!region) return fail(region.error());
   auto moment = aclight::cli::to_moment(args.moment);
   if (!moment) return fail(moment.error());
@@ -238,6 +239,7 @@ aclight::cli::CommandRegistrar reg{
       app.add_option("CELL_DAT_REGION", args->positional,
                      "CELL.dat REGION, or only REGION with --synthetic")
           ->required();
+      aclight::cli::add_lenient_flag(app, args->lenient);
       app.add_flag("--synthetic", args->synthetic,
                    "the synthetic 255x255 world instead of a cell dat");
       aclight::cli::add_moment_options(app, args->moment);

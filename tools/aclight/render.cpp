@@ -21,6 +21,7 @@ struct RenderArgs : FrameParams {
   std::string region;
   std::string output;
   CellRenderArgs cell;
+  bool lenient = false;
 };
 
 int run(const RenderArgs& a) {
@@ -33,7 +34,7 @@ int run(const RenderArgs& a) {
     (void)fail("render needs REGION and one of --time, --t (or --cell with --portal, --cell-dat)");
     return 2;
   }
-  auto region = load_region(a.region);
+  auto region = load_region(a.region, RegionJsonOptions{a.lenient});
   if (!region) return fail(region.error());
   FrameSession session;
   FrameParams params = a;
@@ -64,6 +65,7 @@ CommandRegistrar reg{
       add_scene_options(app, a->scene);
       app.add_option("-o,--output", a->output, "output PNG")->required();
       add_cell_render_options(app, a->cell);
+      add_lenient_flag(app, a->lenient);
       return [a] { return run(*a); };
     }};
 

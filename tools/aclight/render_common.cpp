@@ -22,8 +22,11 @@ void add_terrain_options(CLI::App& app, TerrainArgs& args) {
       ->capture_default_str();
   app.add_option("--block", args.block,
                  "south-west landblock 0xXXYY (default: the builtin area's)");
+  // The one range check of --blocks, at parse time (a usage error, exit 2): validate_terrain_area's
+  // 1..64 (docs/gpu.md "Command line").
   app.add_option("--blocks", args.blocks,
-                 "landblocks per side (default 4 for builtin, 2 for a dat)");
+                 "landblocks per side, 1..64 (default 4 for builtin, 2 for a dat)")
+      ->check(CLI::Range(1, 64));
   app.add_option("--lod", args.lod,
                  "retail (LOD rings around the viewer's block: the --eye block, the "
                  "perspective view's eye block, or the area's centre for the top view) or full "

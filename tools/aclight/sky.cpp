@@ -21,6 +21,7 @@ struct SkyArgs {
   std::string region;
   MomentArgs moment;
   bool json = false;
+  bool lenient = false;
 };
 
 std::string rgb_text(Color8 c) {
@@ -36,7 +37,7 @@ std::string f(float v) {
 int run_sky(const SkyArgs& args) {
   Result<Moment> moment = to_moment(args.moment);
   if (!moment) return fail_usage(moment.error());
-  Result<Region> region = load_region_arg(args.region);
+  Result<Region> region = load_region_arg(args.region, args.lenient);
   if (!region) return fail(region.error());
   Result<AtmosphereSnapshot> snap = snapshot_at(*region, *moment);
   if (!snap) return fail(snap.error());
@@ -78,6 +79,7 @@ CommandRegistrar reg{"sky", "the atmosphere snapshot at a moment (lighting, fog,
                            ->required();
                        add_moment_options(app, args->moment);
                        app.add_flag("--json", args->json, "print one JSON object");
+                       add_lenient_flag(app, args->lenient);
                        return [args] { return run_sky(*args); };
                      }};
 

@@ -65,9 +65,9 @@ nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s) {
   return j;
 }
 
-Result<Region> load_region_arg(const std::string& path_or_builtin) {
+Result<Region> load_region_arg(const std::string& path_or_builtin, bool lenient) {
   if (path_or_builtin == "builtin") return builtin_region();
-  return load_region(path_or_builtin);
+  return load_region(path_or_builtin, RegionJsonOptions{lenient});
 }
 
 }  // namespace aclight::cli

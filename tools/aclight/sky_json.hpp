@@ -24,6 +24,6 @@ nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s);
 
 // REGION argument (docs/dat.md "Records"): "builtin", a region JSON path, or a
 // client_portal.dat path.
-Result<Region> load_region_arg(const std::string& path_or_builtin);
+Result<Region> load_region_arg(const std::string& path_or_builtin, bool lenient = false);
 
 }  // namespace aclight::cli

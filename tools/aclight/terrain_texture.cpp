@@ -34,6 +34,7 @@ inline namespace ACLIGHT_FILE_LOCAL {
 
 struct Args {
   std::string region;
+  bool lenient = false;
   std::vector<std::string> landblock;  // CELL.dat 0xXXYY
   std::string cell;                    // X,Y
   std::string pcode;
@@ -196,7 +197,7 @@ int run(const Args& a) {
   if (a.detail < 0 || a.detail > 4) return usage("--detail is 0..4 (LandscapeTextureDetail)");
   if (a.tile < 8 || a.tile > 1024) return usage("--tile is 8..1024 pixels");
 
-  auto region = load_region(a.region);
+  auto region = load_region(a.region, aclight::RegionJsonOptions{a.lenient});
   if (!region) return fail(region.error());
   if (!region->terrain) {
     return fail(a.region + ": the region has no TerrainDesc (no terrain texturing)");
@@ -398,6 +399,8 @@ CommandRegistrar reg{
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
       app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
+      app.add_flag("--lenient", a->lenient,
+                   "region JSON: missing keys take their defaults, unknown keys are ignored");
       app.add_option("--landblock", a->landblock,
                      "CELL.dat 0xXXYY: the landblock of the cell (CELL.dat may be builtin)")
           ->expected(2);

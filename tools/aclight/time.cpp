@@ -20,12 +20,13 @@ struct TimeArgs {
   std::string region;
   std::string time;
   bool json = false;
+  bool lenient = false;
 };
 
 int run_time(const TimeArgs& args) {
-  const std::optional<double> seconds = parse_double(args.time);
-  if (!seconds) return fail_usage("--time: '" + args.time + "' is not a finite number");
-  Result<Region> region = load_region_arg(args.region);
+  const Result<double> seconds = parse_server_time(args.time);
+  if (!seconds) return fail_usage(seconds.error());
+  Result<Region> region = load_region_arg(args.region, args.lenient);
   if (!region) return fail(region.error());
   Result<Calendar> cal = Calendar::make(region->game_time);
   if (!cal) return fail(cal.error());
@@ -80,6 +81,7 @@ CommandRegistrar reg{"time", "calendar at a server time: year, day, season, hour
                            ->required();
                        app.add_option("--time", args->time, "server time in seconds")->required();
                        app.add_flag("--json", args->json, "print one JSON object");
+                       add_lenient_flag(app, args->lenient);
                        return [args] { return run_time(*args); };
                      }};
 

@@ -17,6 +17,7 @@
 #include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "curves.hpp"
+#include "moment.hpp"
 #include "sky_json.hpp"
 #include "view_png.hpp"
 #include "view_query.hpp"
@@ -32,6 +33,7 @@ inline namespace ACLIGHT_FILE_LOCAL {
 
 struct ViewArgs {
   std::string region;
+  bool lenient = false;
   std::string portal;
   std::string cell;
   int port = 8642;
@@ -78,7 +80,7 @@ nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a) {
 
 int run(const ViewArgs& a) {
   if (a.port < 0 || a.port > 65535) return fail_usage("--port: 0..65535");
-  auto loaded = load_region(a.region);
+  auto loaded = load_region(a.region, RegionJsonOptions{a.lenient});
   if (!loaded) return fail(loaded.error());
   const Region region = std::move(loaded).value();
 
@@ -179,6 +181,7 @@ CommandRegistrar reg{
     [](CLI::App& app) -> Runner {
       auto a = std::make_shared<ViewArgs>();
       app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
+      add_lenient_flag(app, a->lenient);
       app.add_option("--portal", a->portal,
                      "client_portal.dat for portal assets (listed by /region; no view pass reads "
                      "it yet)");
