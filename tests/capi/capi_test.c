@@ -62,6 +62,21 @@ static void test_errors(const char* dir) {
     remove(path);
   }
 
+  /* A directory and an empty file are named as such (issue 15: a directory said "out of
+   * memory", an empty file gave a JSON parse error). */
+  CHECK(aclight_region_open(dir, &region) == ACLIGHT_ERROR);
+  CHECK(strstr(aclight_last_error(), "is a directory, not a region") != NULL);
+  CHECK(region == (aclight_region*)0x1);
+  snprintf(path, sizeof path, "%s/capi_empty.dat", dir);
+  f = fopen(path, "wb");
+  CHECK(f != NULL);
+  if (f) {
+    fclose(f);
+    CHECK(aclight_region_open(path, &region) == ACLIGHT_ERROR);
+    CHECK(strstr(aclight_last_error(), "empty file") != NULL);
+    remove(path);
+  }
+
   /* NULL objects everywhere are errors, and close/destroy accept NULL. */
   aclight_lighting l;
   memset(&l, 0, sizeof l);
@@ -116,6 +131,18 @@ static void test_sky_and_light(void) {
   CHECK(aclight_sky_at(region, 9999, 0.5f, &l) == ACLIGHT_ERROR); /* no such group */
   CHECK(aclight_sky_at(region, -2, 0.5f, &l) == ACLIGHT_ERROR);
   CHECK(aclight_sky_at(region, 0, NAN, &l) == ACLIGHT_ERROR);
+  /* t is a day fraction in [0, 1]: 1.5 and -0.1 are errors naming t and the range, *out is left
+   * as it was; both ends are accepted. */
+  l.t = 42.0f;
+  CHECK(aclight_sky_at(region, 0, 1.5f, &l) == ACLIGHT_ERROR);
+  CHECK(strstr(aclight_last_error(),
+               "aclight_sky_at: t 1.5 is outside the day fraction range [0, 1]") != NULL);
+  CHECK(l.t == 42.0f);
+  CHECK(aclight_sky_at(region, 0, -0.1f, &l) == ACLIGHT_ERROR);
+  CHECK(strstr(aclight_last_error(), "[0, 1]") != NULL);
+  CHECK(aclight_sky_at(region, 0, 0.0f, &l) == ACLIGHT_OK);
+  CHECK(aclight_sky_at(region, 0, 1.0f, &l) == ACLIGHT_OK);
+  CHECK(l.t == 1.0f);
   CHECK(aclight_sky_at(region, -1, 0.5f, &l) == ACLIGHT_OK); /* group from the calendar */
   CHECK(l.day_group >= 0 && l.day_group < aclight_region_day_group_count(region));
 

@@ -207,7 +207,7 @@ TEST_F(BakeCli, ErrorsExitOne) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("0x12340109"), std::string::npos) << r.err;
   r = run(dir_, "bake " + dir_.file("cell.dat") + " cell --portal " + dir_.file("portal.dat"));
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);  // an unparsable CELL id is bad usage (docs/cli.md "Exit codes")
   r = run(dir_, "bake " + dir_.file("cell.dat") + " 0x12340100");  // no --portal
   EXPECT_EQ(r.code, 2);
 }
@@ -248,9 +248,10 @@ TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
       run(dir, "render --cell 0x01010100" + dats + " --size 320x200 -o " + dir.file("a.png"));
   if (no_gl(r)) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("cells 0x01010100 0x01010101 0x01010102"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(3 untextured skipped), 4 objects, 3 static lights"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.err.find("cells 0x01010100 0x01010101 0x01010102"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(3 untextured skipped), 4 objects, 3 static lights"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out, "");  // the result is the file; the note is on stderr (docs/cli.md)
   auto img = read_png_rgba(dir.file("a.png"));
   ASSERT_TRUE(img.ok());
   EXPECT_EQ(img->width, 320);
@@ -276,15 +277,15 @@ TEST(RenderCellCli, SyntheticDungeonThroughThePortals) {
                    "272,277,1.5 --size 160x100 -o " +
                    dir.file("b.png"));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("cells 0x01010101;"), std::string::npos) << r.out;
-  // Errors.
-  EXPECT_EQ(run(dir, "render --cell 0x01010100 -o " + dir.file("c.png")).code, 1);
+  EXPECT_NE(r.err.find("cells 0x01010101;"), std::string::npos) << r.err;
+  // Errors: usage 2 (no --portal/--cell-dat, an unknown --ambient), data 1 (no such cell).
+  EXPECT_EQ(run(dir, "render --cell 0x01010100 -o " + dir.file("c.png")).code, 2);
   EXPECT_EQ(run(dir, "render --cell 0x01010109" + dats + " -o " + dir.file("c.png")).code, 1);
   EXPECT_EQ(
       run(dir, "render --cell 0x01010100" + dats + " --ambient cyan -o " + dir.file("c.png")).code,
-      1);
+      2);
   EXPECT_EQ(run(dir, "render -o " + dir.file("c.png")).code, 2);  // neither REGION nor --cell
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -1,1 +1,1 @@
-aclight_add_test(test_json region_json_test.cpp text_codecs_test.cpp)
+aclight_add_test(test_json region_json_test.cpp region_json_strict_test.cpp text_codecs_test.cpp)

@@ -277,12 +277,15 @@ TEST(RegionJson, Errors) {
   }
   {
     auto js = base;
-    js["default_gfx_object_id"] = -1;  // unknown keys are ignored
-    EXPECT_TRUE(region_from_json(js.dump()).ok());
+    js["default_gfx_object_id"] = -1;  // an unknown key: an error, ignored when lenient
+    EXPECT_EQ(error_of(js).code, ErrorCode::kParse);
+    EXPECT_TRUE(region_from_json(js.dump(), RegionJsonOptions{true}).ok());
     js["id"] = -1;
-    EXPECT_EQ(error_of(js).code, ErrorCode::kBadValue);
+    auto r = region_from_json(js.dump(), RegionJsonOptions{true});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::kBadValue);
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -10,6 +10,7 @@
 #include "aclight/interior_cell.hpp"
 #include "aclight/record_id.hpp"
 #include "command.hpp"
+#include "moment.hpp"
 #include "render_cell.hpp"
 #include "sky_json.hpp"
 
@@ -100,7 +101,7 @@ void print_text(const InteriorCell& cell) {
 
 int run(const BakeArgs& a) {
   const auto id = parse_record_id(a.cell);
-  if (!id) return fail("CELL: expected 0xXXYYNNNN, got \"" + a.cell + "\"");
+  if (!id) return fail_usage("CELL: expected 0xXXYYNNNN, got \"" + a.cell + "\"");
   auto cache = AssetCache::open(a.portal, a.cell_dat);
   if (!cache) return fail(cache.error());
   InteriorCellOptions options;
@@ -119,7 +120,8 @@ int run(const BakeArgs& a) {
                             size->first, size->second, nullptr, /*from_portal=*/true);
     if (!image) return fail(image.error());
     if (Status st = write_png_rgba(a.png, *image); !st) return fail(st.error());
-    if (!a.json) std::printf("wrote %s (%dx%d)\n", a.png.c_str(), image->width, image->height);
+    if (!a.json)
+      std::fprintf(stderr, "wrote %s (%dx%d)\n", a.png.c_str(), image->width, image->height);
 #else
     return fail("--png: this build has no GL renderer");
 #endif

@@ -316,8 +316,8 @@ int run_demo(const std::string& out_dir) {
     render_textured_landscape(assets_dir + "/client_portal.dat", out_dir, wrote);
   }
 
-  std::printf("aclight demo: wrote\n");
-  for (const std::string& w : wrote) std::printf("  %s\n", w.c_str());
+  std::fprintf(stderr, "aclight demo: wrote\n");  // notes on stderr (docs/cli.md)
+  for (const std::string& w : wrote) std::fprintf(stderr, "  %s\n", w.c_str());
   std::printf("\natmosphere, builtin region, day group 0 (%s):\n", snaps[0].day_group_name.c_str());
   std::printf("  %-8s %6s %8s %-13s %8s %-24s %-13s %s\n", "time", "t", "amb_lvl", "amb_color",
               "dir_brt", "sun (toward)", "sun_color", "fog");

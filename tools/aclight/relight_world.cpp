@@ -84,14 +84,14 @@ int run(const Args& args) {
     return 2;
   }
   const std::string& region_arg = args.positional.back();
+  auto moment = aclight::cli::to_moment(args.moment);
+  if (!moment) return aclight::cli::fail_usage(moment.error());
   auto region = aclight::load_region(region_arg, aclight::RegionJsonOptions{args.lenient});
   if (!region) return fail(region.error());
-  auto moment = aclight::cli::to_moment(args.moment);
-  if (!moment) return fail(moment.error());
   auto snapshot = aclight::snapshot_at(*region, *moment);
   if (!snapshot) return fail(snapshot.error());
   auto model = aclight::LightingModel::from_name(args.model);
-  if (!model) return fail("--model: unknown model '" + args.model + "'");
+  if (!model) return aclight::cli::fail_usage("--model: unknown model '" + args.model + "'");
 
   if (args.lod != "full" && args.lod != "retail")
     return aclight::cli::fail_usage("--lod: retail or full, got \"" + args.lod + "\"");
@@ -226,8 +226,8 @@ int run(const Args& args) {
       passes.size() - 1, tick_s, tick_s / bound(tick_bytes),
       tick_s > 0 ? vertices / tick_s / 1e6 : 0.0);
   if (!args.output.empty())
-    std::printf("wrote %s (%llu bytes)\n", args.output.c_str(),
-                static_cast<unsigned long long>(written));
+    std::fprintf(stderr, "wrote %s (%llu bytes)\n", args.output.c_str(),
+                 static_cast<unsigned long long>(written));
   return 0;
 }
 

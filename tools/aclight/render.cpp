@@ -34,15 +34,17 @@ int run(const RenderArgs& a) {
     (void)fail("render needs REGION and one of --time, --t (or --cell with --portal, --cell-dat)");
     return 2;
   }
+  FrameParams params = a;
+  params.region_arg = a.region;
+  if (Status st = check_frame_args(params); !st) return fail_usage(st.error());
   auto region = load_region(a.region, RegionJsonOptions{a.lenient});
   if (!region) return fail(region.error());
   FrameSession session;
-  FrameParams params = a;
-  params.region_arg = a.region;
   auto image = render_frame(*region, params, session);
   if (!image) return fail(image.error());
   if (Status st = write_png_rgba(a.output, *image); !st) return fail(st.error());
-  std::printf("wrote %s (%dx%d)\n", a.output.c_str(), image->width, image->height);
+  // A note, on stderr: the result is the file (docs/cli.md "stdout and stderr").
+  std::fprintf(stderr, "wrote %s (%dx%d)\n", a.output.c_str(), image->width, image->height);
   return 0;
 }
 

@@ -10,6 +10,7 @@
 
 #include "aclight/record_id.hpp"
 #include "command.hpp"
+#include "moment.hpp"
 
 namespace aclight::cli {
 
@@ -112,17 +113,19 @@ Result<RgbaImage> draw_cells(const AssetCache& cache, std::span<const InteriorCe
 int run_render_cell(const CellRenderArgs& args, const CameraArgs& camera, const std::string& size,
                     const std::string& output) {
   const auto id = parse_record_id(args.cell);
-  if (!id) return fail("--cell: expected 0xXXYYNNNN, got \"" + args.cell + "\"");
+  if (!id) return fail_usage("--cell: expected 0xXXYYNNNN, got \"" + args.cell + "\"");
   if (args.portal.empty() || args.cell_dat.empty())
-    return fail("--cell needs --portal P.dat and --cell-dat C.dat");
+    return fail_usage("--cell needs --portal P.dat and --cell-dat C.dat");
   if (args.walk != "portals" && args.walk != "visible" && args.walk != "none")
-    return fail("--walk: portals, visible or none, got \"" + args.walk + "\"");
+    return fail_usage("--walk: portals, visible or none, got \"" + args.walk + "\"");
   std::pair<int, int> wh{1280, 720};
   if (!size.empty()) {
     auto s = parse_size(size);
-    if (!s) return fail(s.error());
+    if (!s) return fail_usage(s.error());
     wh = *s;
   }
+  // The option words before any file is read: a bad one is a usage error (docs/cli.md).
+  if (auto o = cell_view_options(args, Vec3{}); !o) return fail_usage(o.error());
   auto cache = AssetCache::open(args.portal, args.cell_dat);
   if (!cache) return fail(cache.error());
   auto first = load_interior_cell(*cache, *id);
@@ -151,11 +154,12 @@ int run_render_cell(const CellRenderArgs& args, const CameraArgs& camera, const 
   if (Status st = write_png_rgba(output, *image); !st) return fail(st.error());
   std::string list;
   for (std::uint32_t c : ids) list += (list.empty() ? "" : " ") + format_record_id(c);
-  std::printf(
-      "wrote %s (%dx%d): cells %s; %zu cell subsets (%zu untextured skipped), %zu "
-      "objects, %zu static lights\n",
-      output.c_str(), image->width, image->height, list.c_str(), stats.cell_subsets,
-      stats.skipped_untextured, stats.objects, stats.static_lights);
+  // A note, on stderr (docs/cli.md "stdout and stderr").
+  std::fprintf(stderr,
+               "wrote %s (%dx%d): cells %s; %zu cell subsets (%zu untextured skipped), %zu "
+               "objects, %zu static lights\n",
+               output.c_str(), image->width, image->height, list.c_str(), stats.cell_subsets,
+               stats.skipped_untextured, stats.objects, stats.static_lights);
   return 0;
 }
 

@@ -81,6 +81,13 @@ Result<TerrainArea> area_from(const TerrainArgs& args, int default_blocks) {
 
 }  // namespace ACLIGHT_FILE_LOCAL
 
+Status check_terrain_args(const TerrainArgs& args) {
+  ACLIGHT_TRY(area_from(args, args.terrain == "builtin" ? builtin_terrain_area().blocks : 2));
+  if (args.lod != "retail" && args.lod != "full")
+    return Error{ErrorCode::kParse, "--lod: retail or full, got \"" + args.lod + "\""};
+  return {};
+}
+
 std::optional<std::pair<int, int>> block_of(float x, float y) {
   const double bx = std::floor(static_cast<double>(x) / 192.0);
   const double by = std::floor(static_cast<double>(y) / 192.0);

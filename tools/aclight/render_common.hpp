@@ -23,6 +23,8 @@ struct TerrainArgs {
 };
 
 void add_terrain_options(CLI::App& app, TerrainArgs& args);
+// The arguments alone: --block 0xXXYY, the area inside the grid, --lod retail|full.
+Status check_terrain_args(const TerrainArgs& args);
 
 // --eye X,Y,Z --target X,Y,Z --fov DEG (docs/gpu.md "Command line"): AC world units,
 // z up, vertical field of view (retail 67.5°).

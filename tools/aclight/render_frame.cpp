@@ -45,6 +45,22 @@ std::string cache_key(const TerrainArgs& t, std::optional<std::pair<int, int>> v
 
 }  // namespace ACLIGHT_FILE_LOCAL
 
+Status check_frame_args(const FrameParams& a) {
+  ACLIGHT_TRY(to_moment(a.moment));
+  ACLIGHT_TRY(model_by_name(a.model));
+  if (!a.compare.empty()) ACLIGHT_TRY(model_by_name(a.compare));
+  if (a.view != "top" && a.view != "perspective")
+    return bad("--view: top or perspective, got \"" + a.view + "\"");
+  if (a.fog != "on" && a.fog != "off") return bad("--fog: on or off, got \"" + a.fog + "\"");
+  ACLIGHT_TRY(sky_mode(a.scene));
+  ACLIGHT_TRY(albedo_mode(a.albedo, a.scene.portal, a.region_arg));
+  if (!a.size.empty()) ACLIGHT_TRY(parse_size(a.size));
+  ACLIGHT_TRY(check_terrain_args(a.terrain));
+  // make_camera's own checks, against an empty scene (only the origin is read).
+  ACLIGHT_TRY(make_camera(a.camera, TerrainScene{}, 1.0f));
+  return {};
+}
+
 Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, FrameSession& session) {
   ACLIGHT_TRY_ASSIGN(Moment moment, to_moment(a.moment));
   ACLIGHT_TRY_ASSIGN(AtmosphereSnapshot snapshot, snapshot_at(region, moment));

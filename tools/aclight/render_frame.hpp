@@ -52,6 +52,11 @@ class FrameSession {
   std::unique_ptr<Probe> probe_;
 };
 
+// The checks of render_frame that need only the arguments (moment, models, --view, --fog, --sky,
+// --albedo, --size, --block, --lod, --eye/--target/--fov): `render` runs them before loading
+// anything, so that a bad option is a usage error (exit 2) and nothing is read or written.
+Status check_frame_args(const FrameParams& params);
+
 // The image `render` writes: the frame lit at the moment, or with `compare` the two frames side by
 // side under their model names and a title. Errors: a bad parameter (kParse/kBadValue, naming
 // the option), a terrain that cannot load, a GL failure (kGl).
