@@ -136,8 +136,35 @@ TEST_F(BadInput, UsageErrorsExit2AndNameTheOption) {
       root());
 }
 
+// The convention across the other subcommands (docs/cli.md "Exit codes"): an unparsable id, an
+// unknown word or a value out of range is usage (2); an unreadable or wrong file is data (1).
+TEST_F(BadInput, EverySubcommandFollowsTheConvention) {
+  check_rows(
+      {
+          {"info {D}/a_dir", 1, "{D}/a_dir: not a regular file"},
+          {"ls {D}/picture.png", 1, "shorter than a dat header"},
+          {"ls {D}/empty.dat --type Foo", 2, "--type \"Foo\" is not a record type"},
+          {"extract {D}/empty.dat zz -o {D}/out/result", 2, "ID \"zz\" is not a 32-bit hex"},
+          {"extract {D}/empty.dat 0x1 -o {D}/out/result", 1, "shorter than a dat header"},
+          {"show {D}/empty.dat zz", 2, "ID \"zz\""},
+          {"pack -o {D}/out/result bad", 2, "\"bad\" is not ID:FILE"},
+          {"synth world -o {D}/out/result --blocks 0", 2, "--blocks must be in [1, 255]"},
+          {"synth nope -o {D}/out/result", 2, "KIND must be world, region or assets"},
+          {"check {D}/picture.png --jobs 0", 2, "--jobs: Value 0 not in range 1 to 256"},
+          {"check {D}/a_dir", 1, "not a regular file"},
+          {"diff {D}/picture.png {D}/missing.png", 1, "missing.png"},
+          {"bake {D}/empty.dat zz --portal {D}/empty.dat", 2, "CELL: expected 0xXXYYNNNN"},
+          {"terrain-texture builtin", 2, "give --pcode 0x... or --landblock CELL.dat 0xXXYY"},
+          {"relight-world a b c --t 0.5", 2, "relight-world takes CELL.dat REGION"},
+          {"curves builtin --group 99 -o {D}/out/result", 1, "day group 99 out of range"},
+          {"time builtin", 2, "--time is required"},
+          {"version --x", 2, "aclight version: unknown option '--x'"},
+      },
+      root());
+}
+
 // --blocks: one range check, 1..64 (validate_terrain_area, docs/gpu.md "Command line"), at
-// parse time for every value; render exists only in builds with the GL renderer.
+// parse time for every value; render and view exist only in builds with the GL renderer.
 TEST_F(BadInput, RenderBlocksHaveOneRange) {
   if (test::run_cli("render --help").code != 0) GTEST_SKIP() << "render is not built";
   check_rows(
@@ -157,6 +184,7 @@ TEST_F(BadInput, RenderBlocksHaveOneRange) {
           {"render {D}/a_dir --t 0.5 -o {D}/out/result", 1, "is a directory"},
           {"render --cell zz --portal p.dat --cell-dat c.dat -o {D}/out/result", 2,
            "--cell: expected 0xXXYYNNNN"},
+          {"view builtin --port 70000", 2, "--port: 0..65535"},
       },
       root());
 }

@@ -100,9 +100,7 @@ Result<CurvesQuery> curves_query(const Query& query) {
   ACLIGHT_TRY_ASSIGN(Moment moment, to_moment(m));
   c.base.group = moment.group;
   if (auto it = query.find("time"); it != query.end()) {
-    const std::optional<double> s = parse_double(it->second);
-    if (!s) return bad("time: '" + it->second + "' is not a finite number");
-    c.base.server_seconds = *s;
+    ACLIGHT_TRY_ASSIGN(c.base.server_seconds, parse_server_time(it->second, "time"));
   }
   if (auto it = query.find("width"); it != query.end()) {
     const std::optional<double> w = parse_double(it->second);
