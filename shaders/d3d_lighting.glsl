@@ -3,8 +3,8 @@
 // device's D3DRS_AMBIENT and its eight light slots, with the per-light constants (unit
 // direction, spot cosines) prepared on the CPU. The formula is d3d_light_vertex
 // (src/interior/d3d_vertex_lighting.cpp) in the same float operation order, with the dot
-// products written out as x*x + (y*y + z*z); docs/interior.md "Hardware lights" gives the
-// tolerance measured against the CPU on llvmpipe.
+// products written out as x*x + (y*y + z*z), every intermediate `precise` (lighting.glsl);
+// docs/interior.md "Hardware lights" gives the tolerance measured against the CPU on llvmpipe.
 
 struct AclD3DLight {
   vec4 position_range;  // xyz position (point, spot), w range
@@ -27,13 +27,17 @@ struct AclD3DMaterial {
   vec3 emissive;  // Me
 };
 
-float acl_dot3(vec3 a, vec3 b) { return a.x * b.x + (a.y * b.y + a.z * b.z); }
+float acl_dot3(vec3 a, vec3 b) {
+  precise float d = a.x * b.x + (a.y * b.y + a.z * b.z);
+  return d;
+}
 
 // float(byte·f255), the client's byte → float, exactly: a normalised unsigned-byte attribute is
 // turned back into its byte (c·255 is within far less than 0.5 of it) and multiplied by
 // f255 = 0x3B808081 (one rounding of an exact product, as on the CPU).
 vec3 acl_bytes_to_float(vec3 normalised) {
-  return floor(normalised * 255.0 + 0.5) * uintBitsToFloat(0x3B808081u);
+  precise vec3 f = floor(normalised * 255.0 + 0.5) * uintBitsToFloat(0x3B808081u);
+  return f;
 }
 
 // The emissive of a static-baked env-cell vertex (the emissive source is the vertex colour:
@@ -48,21 +52,21 @@ float acl_clamp01(float c) {
 // clamp01(Me + Ma·Amb + Σ Md·Ld·max(0, N̂·L̂)·atten·spot) for a vertex at p with normal n (the
 // frame the lights are in); NORMALIZENORMALS = 1.
 vec3 acl_d3d_lighting(AclD3DMaterial m, vec3 p, vec3 n) {
-  float len = sqrt(acl_dot3(n, n));
-  vec3 nn = len > 0.0 ? n / len : vec3(0.0);
-  vec3 c = m.emissive + m.ambient * d3d_ambient.rgb;
+  precise float len = sqrt(acl_dot3(n, n));
+  precise vec3 nn = len > 0.0 ? n / len : vec3(0.0);
+  precise vec3 c = m.emissive + m.ambient * d3d_ambient.rgb;
   for (int i = 0; i < 8; ++i) {
     int type = int(d3d_lights[i].direction_type.w);
     if (type == 0) continue;
-    vec3 l;
-    float att;
+    precise vec3 l;
+    precise float att;
     if (type == 3) {
       l = -d3d_lights[i].direction_type.xyz;
       att = 1.0;
     } else {
-      vec3 v = d3d_lights[i].position_range.xyz - p;
+      precise vec3 v = d3d_lights[i].position_range.xyz - p;
       float d2 = acl_dot3(v, v);
-      float d = sqrt(d2);
+      precise float d = sqrt(d2);
       if (!(d <= d3d_lights[i].position_range.w) || !(d > 0.0)) continue;
       l = v / d;
       vec4 a = d3d_lights[i].attenuation;
@@ -70,7 +74,7 @@ vec3 acl_d3d_lighting(AclD3DMaterial m, vec3 p, vec3 n) {
     }
     float ndl = acl_dot3(nn, l);
     if (!(ndl > 0.0)) continue;
-    float spot = 1.0;
+    precise float spot = 1.0;
     if (type == 2) {
       float rho = -acl_dot3(d3d_lights[i].direction_type.xyz, l);
       vec4 s = d3d_lights[i].spot;
@@ -83,7 +87,7 @@ vec3 acl_d3d_lighting(AclD3DMaterial m, vec3 p, vec3 n) {
       }
       if (!(spot > 0.0)) continue;
     }
-    float f = (ndl * att) * spot;
+    precise float f = (ndl * att) * spot;
     c += (m.diffuse * d3d_lights[i].diffuse.rgb) * f;
   }
   return vec3(acl_clamp01(c.r), acl_clamp01(c.g), acl_clamp01(c.b));

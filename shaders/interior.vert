@@ -1,4 +1,4 @@
-#version 330 core
+#version 410 core
 // Interiors (issue 12): env-cell walls with their baked static-light colour as the emissive
 // (u_baked = true) and objects indoors with their material (u_baked = false), both lit by the
 // device's hardware lights and D3DRS_AMBIENT (d3d_lighting.glsl), per vertex as D3D9 fixed
@@ -21,13 +21,14 @@ uniform vec3 u_material_diffuse;
 uniform vec3 u_material_ambient;
 uniform vec3 u_material_emissive;
 
-out vec3 v_d3d;    // the lit colour (what transform-feedback parity tests capture)
-out vec3 v_color;  // interpolated across the triangle (Gouraud, as D3D)
-out vec2 v_uv;
+// the lit colour (what the transform-feedback parity tests capture)
+layout(location = 8) out vec3 v_d3d;
+layout(location = 0) out vec3 v_color;  // interpolated across the triangle (Gouraud, as D3D)
+layout(location = 9) out vec2 v_uv;
 
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  vec3 n = u_transform_normals ? u_normal_matrix * a_normal : a_normal;
+  precise vec4 world = u_model * vec4(a_position, 1.0);
+  precise vec3 n = u_transform_normals ? u_normal_matrix * a_normal : a_normal;
   AclD3DMaterial m;
   m.diffuse = u_material_diffuse;
   m.ambient = u_material_ambient;

@@ -5,7 +5,11 @@
 //   dot = n.x*s.x + (n.y*s.y + n.z*s.z);  d = dot > floor ? dot : floor;
 //   c = sun_rgb*d + ambient;               c = c < ceiling ? c : ceiling   (per channel)
 // llvmpipe neither fuses multiply-add nor reassociates, so the result is bit-identical to the
-// CPU reference (tests/gpu/gl_parity_test.cpp). Every LightingModel preset reduces to these
+// CPU reference (tests/gpu/gl_parity_test.cpp). Every variable of the lighting, byte and fog
+// arithmetic is `precise` (GLSL 4.00; the stages are #version 410 core), so a driver that would
+// fuse a*b + c into one fma or reorder a sum must keep the written order and roundings too
+// (docs/gpu.md "What precise guarantees"). The varyings have fixed locations (docs/gpu.md
+// "Exporting the shaders") so stages cross-compiled to HLSL or MSL still match up. Every LightingModel preset reduces to these
 // constants (make_frame_lighting); the per-model differences are the stage defines:
 //   ACLIGHT_TRUNCATE_BYTES  retail terrain: truncate to bytes before interpolation
 //                           (ACRender::landPolyDraw, docs/lighting.md "retail-terrain")
@@ -32,7 +36,8 @@ layout(std140) uniform SceneLighting {
 
 vec3 acl_ambient() {
 #ifdef ACLIGHT_UBO_LAYOUT_A
-  return cell_ambient.xyz * cell_ambient.w;
+  precise vec3 a = cell_ambient.xyz * cell_ambient.w;
+  return a;
 #else
   return cell_ambient.xyz;
 #endif
@@ -42,10 +47,10 @@ vec3 acl_ambient() {
 // not used by the sun-and-ambient formula.
 vec3 acl_light(vec3 n, vec3 p) {
   vec3 s = lights[0].dir_and_range.xyz;
-  float yz = n.y * s.y + n.z * s.z;
-  float dt = n.x * s.x + yz;
+  precise float yz = n.y * s.y + n.z * s.z;
+  precise float dt = n.x * s.x + yz;
   float d = dt > ndotl_floor ? dt : ndotl_floor;
-  vec3 c = lights[0].color_and_intensity.rgb * d + acl_ambient();
+  precise vec3 c = lights[0].color_and_intensity.rgb * d + acl_ambient();
   c.r = c.r < ceiling ? c.r : ceiling;
   c.g = c.g < ceiling ? c.g : ceiling;
   c.b = c.b < ceiling ? c.b : ceiling;
@@ -57,8 +62,8 @@ vec3 acl_light(vec3 n, vec3 p) {
 float acl_to_byte(float c) {
   c = c < 1.0 ? c : 1.0;
   c = c > 0.0 ? c : 0.0;
-  float k = floor(c * 255.0);
-  float rem = c * 256.0 - k;
+  precise float k = floor(c * 255.0);
+  precise float rem = c * 256.0 - k;
   return rem >= c ? k : k - 1.0;
 }
 
@@ -68,18 +73,19 @@ vec3 acl_to_bytes(vec3 c) { return vec3(acl_to_byte(c.r), acl_to_byte(c.g), acl_
 // RANGEFOGENABLE, so per vertex on the radial eye-to-vertex distance d,
 // f = clamp01((end − d)/(end − start)), in the float order of fog_distance and fog_factor.
 float acl_fog_factor(vec3 p, vec3 eye) {
-  vec3 e = p - eye;
-  float yz = e.y * e.y + e.z * e.z;
-  float d = sqrt(e.x * e.x + yz);
-  float span = fog_params.y - fog_params.x;
+  precise vec3 e = p - eye;
+  precise float yz = e.y * e.y + e.z * e.z;
+  precise float d = sqrt(e.x * e.x + yz);
+  precise float span = fog_params.y - fog_params.x;
   if (span == 0.0) return d < fog_params.y ? 1.0 : 0.0;
-  float f = (fog_params.y - d) / span;
+  precise float f = (fog_params.y - d) / span;
   f = f > 0.0 ? f : 0.0;
   return f < 1.0 ? f : 1.0;
 }
 
 // The device's blend of the final colour: f·c + (1 − f)·fog colour (apply_fog).
 vec3 acl_fog_blend(vec3 c, float f) {
-  float g = 1.0 - f;
-  return fog_color.rgb * g + c * f;
+  precise float g = 1.0 - f;
+  precise vec3 blended = fog_color.rgb * g + c * f;
+  return blended;
 }

@@ -1,4 +1,4 @@
-#version 330 core
+#version 410 core
 // Objects: D3D fixed-function lighting per vertex (RenderDeviceD3D::SetCurrentMaterial,
 // docs/interior.md "Hardware lights and materials") with the retail-object constants, or the legacy
 // formulas. The normal is used as given when u_transform_normals is false (the parity tests);
@@ -17,8 +17,8 @@ uniform mat4 u_view;
 uniform mat4 u_proj;
 
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  vec3 n = u_transform_normals ? normalize(u_normal_matrix * a_normal) : a_normal;
+  precise vec4 world = u_model * vec4(a_position, 1.0);
+  precise vec3 n = u_transform_normals ? normalize(u_normal_matrix * a_normal) : a_normal;
   vec4 view = u_view * world;
   acl_vertex(world.xyz, n, a_albedo.rgb);
   gl_Position = u_proj * view;

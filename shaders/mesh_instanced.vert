@@ -1,4 +1,4 @@
-#version 330 core
+#version 410 core
 // Instanced objects: as mesh.vert, the model matrix per instance (locations 3–6). Normals are
 // transformed by the instance's rotation and renormalised (NORMALIZENORMALS = 1) unless
 // u_transform_normals is false.
@@ -15,8 +15,8 @@ uniform mat4 u_view;
 uniform mat4 u_proj;
 
 void main() {
-  vec4 world = a_model * vec4(a_position, 1.0);
-  vec3 n = u_transform_normals ? normalize(mat3(a_model) * a_normal) : a_normal;
+  precise vec4 world = a_model * vec4(a_position, 1.0);
+  precise vec3 n = u_transform_normals ? normalize(mat3(a_model) * a_normal) : a_normal;
   vec4 view = u_view * world;
   acl_vertex(world.xyz, n, a_albedo.rgb);
   gl_Position = u_proj * view;

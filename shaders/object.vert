@@ -1,4 +1,4 @@
-#version 330 core
+#version 410 core
 // Objects and sky objects outdoors (docs/gpu.md "Objects", "Sky pass"): Direct3D 9 fixed-function
 // vertex lighting (d3d_lighting.glsl) with the sun in slot 0 and the quantised world ambient,
 // the part material (diffuse, ambient, emissive = luminosity), NORMALIZENORMALS, and retail's
@@ -21,17 +21,18 @@ uniform vec2 u_uv_offset;  // SetTextureVelocity's scroll
 uniform vec3 u_eye;
 uniform bool u_fog;
 
-out vec3 v_d3d;  // the lit colour (what the parity tests capture)
-out vec2 v_uv;
-out float v_fog;
+layout(location = 8) out vec3 v_d3d;  // the lit colour (what the parity tests capture)
+layout(location = 9) out vec2 v_uv;
+layout(location = 6) out float v_fog;
 
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
+  precise vec4 world = u_model * vec4(a_position, 1.0);
   AclD3DMaterial m;
   m.diffuse = u_material_diffuse;
   m.ambient = u_material_ambient;
   m.emissive = u_material_emissive;
-  v_d3d = acl_d3d_lighting(m, world.xyz, u_normal_matrix * a_normal);
+  precise vec3 n = u_normal_matrix * a_normal;
+  v_d3d = acl_d3d_lighting(m, world.xyz, n);
   v_uv = a_uv + u_uv_offset;
   v_fog = u_fog ? acl_fog_factor(world.xyz, u_eye) : 1.0;
   gl_Position = u_proj * (u_view * world);

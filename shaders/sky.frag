@@ -1,14 +1,14 @@
-#version 330 core
+#version 410 core
 // NON-RETAIL sky background (`render --sky gradient`; retail clears to black and draws sky
 // objects, docs/gpu.md "Sky"): exactly the fog colour at and below the horizon, a little deeper
 // towards the zenith, and a sun glow in the direction u_sun_dir (toward the sun) when it is above
 // the horizon.
 #include "lighting.glsl"
 
-in vec3 v_ray;
+layout(location = 10) in vec3 v_ray;
 uniform vec3 u_sun_dir;
 uniform vec3 u_sun_color;
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;
 
 void main() {
   vec3 r = normalize(v_ray);

@@ -1,8 +1,8 @@
-#version 330 core
+#version 410 core
 // The NON-RETAIL gradient sky background: one full-screen triangle at the far plane; sky.frag
 // colours each pixel by its view ray.
 uniform mat4 u_inv_view_proj;
-out vec3 v_ray;
+layout(location = 10) out vec3 v_ray;
 
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;

@@ -1,4 +1,4 @@
-#version 330 core
+#version 410 core
 // Terrain: four vertices per cell (one UV square per cell, CLandBlockStruct::land_uvs: SW (0,1),
 // SE (1,1), NE (1,0), NW (0,0); docs/terrain-texture.md "Drawing"), the block's own vertex normal
 // (block edges see only their own side, CLandBlockStruct::calc_lighting (docs/lighting.md
@@ -13,7 +13,7 @@ layout(location = 3) in vec3 a_land_uv;   // u, v, texture layer of the cell
 
 uniform mat4 u_view;
 uniform mat4 u_proj;
-out vec3 v_land_uv;
+layout(location = 7) out vec3 v_land_uv;
 
 void main() {
   vec3 drawn = vec3(a_position.xy, a_position.z - 0.01);

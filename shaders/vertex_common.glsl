@@ -1,13 +1,14 @@
 // The per-vertex part every lit surface shares: light the vertex (or hand the normal on for
 // per-pixel models), the fog factor of the vertex, and the varyings surface.glsl reads. v_lit,
 // v_bytes and v_fog are what the transform-feedback parity tests capture.
-out vec3 v_color;   // the colour interpolated across the triangle
-out vec3 v_lit;     // the float lit colour (light_vertex)
-out vec3 v_bytes;   // to_rgba8 of it, as floats 0..255
-out vec3 v_normal;  // for per-pixel models
-out vec3 v_world;
-out vec3 v_albedo;
-out float v_fog;    // the fog factor (1: no fog), interpolated as D3D interpolates vertex fog
+layout(location = 0) out vec3 v_color;   // the colour interpolated across the triangle
+layout(location = 1) out vec3 v_lit;     // the float lit colour (light_vertex)
+layout(location = 2) out vec3 v_bytes;   // to_rgba8 of it, as floats 0..255
+layout(location = 3) out vec3 v_normal;  // for per-pixel models
+layout(location = 4) out vec3 v_world;
+layout(location = 5) out vec3 v_albedo;
+// the fog factor (1: no fog), interpolated as D3D interpolates vertex fog
+layout(location = 6) out float v_fog;
 
 uniform vec3 u_eye;  // the eye, in the coordinates of `world`
 uniform bool u_fog;  // FOGENABLE for this draw (fog_applies)

@@ -1,4 +1,4 @@
-// The headless OpenGL context of aclight_gl (docs/gpu.md): an OpenGL 3.3 core context on EGL's
+// The headless OpenGL context of aclight_gl (docs/gpu.md): an OpenGL 4.1 core context on EGL's
 // surfaceless platform, so no display server and no GPU are needed (Mesa's llvmpipe renders on
 // the CPU).
 #pragma once
@@ -13,7 +13,7 @@ namespace aclight {
 
 class ACLIGHT_API GlContext {
  public:
-  // Creates an OpenGL 3.3 core context on EGL's surfaceless platform
+  // Creates an OpenGL 4.1 core context on EGL's surfaceless platform
   // (EGL_MESA_platform_surfaceless), falling back to the default EGL display, and makes it current
   // on this thread. Errors (no EGL, no usable display or context) are kGl with the EGL error.
   static Result<std::unique_ptr<GlContext>> create();

@@ -1,4 +1,5 @@
-// GlContext: a headless OpenGL 3.3 core context on EGL (issue 5). Mesa's surfaceless platform
+// GlContext: a headless OpenGL 4.1 core context on EGL (issue 5; 4.1 for the shaders' `precise`
+// and varying locations, docs/gpu.md "Shaders"). Mesa's surfaceless platform
 // needs no display server and no GPU (llvmpipe renders on the CPU); no window surface is
 // created, so every draw goes to a framebuffer object.
 #include <cstring>
@@ -76,16 +77,16 @@ Result<std::unique_ptr<GlContext>> GlContext::create() {
     }
   }
   const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                    3,
+                                    4,
                                     EGL_CONTEXT_MINOR_VERSION,
-                                    3,
+                                    1,
                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                     EGL_NONE};
   s.context = eglCreateContext(s.display, config, EGL_NO_CONTEXT, context_attribs);
   if (s.context == EGL_NO_CONTEXT) {
     return Error{ErrorCode::kGl,
-                 "eglCreateContext (OpenGL 3.3 core) failed: " + egl_error_name(eglGetError())};
+                 "eglCreateContext (OpenGL 4.1 core) failed: " + egl_error_name(eglGetError())};
   }
   if (eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context) != EGL_TRUE) {
     return Error{ErrorCode::kGl,

@@ -4,14 +4,15 @@
 namespace aclight {
 namespace ACLIGHT_TEST_LOCAL {
 
-TEST(GlProgramTests, ContextIsHeadlessCore33) {
+TEST(GlProgramTests, ContextIsHeadlessCore41) {
   ACLIGHT_REQUIRE_GL(ctx);
   EXPECT_FALSE(ctx->renderer().empty());
   std::printf("GL_RENDERER: %s\nGL_VERSION: %s\n", ctx->renderer().c_str(), ctx->version().c_str());
-  // What GlContext::create asks EGL for: a core profile of at least 3.3 (a driver may give a
-  // newer compatible version), current with no window or pbuffer surface bound.
+  // What GlContext::create asks EGL for: a core profile of at least 4.1 (the shaders' #version
+  // 410 core; a driver may give a newer compatible version), current with no window or pbuffer
+  // surface bound.
   const GlContextInfo info = gl_context_info(*ctx);
-  EXPECT_TRUE(info.major > 3 || (info.major == 3 && info.minor >= 3))
+  EXPECT_TRUE(info.major > 4 || (info.major == 4 && info.minor >= 1))
       << "GL " << info.major << "." << info.minor;
   EXPECT_TRUE(info.core_profile);
   EXPECT_TRUE(info.surfaceless);
@@ -43,7 +44,7 @@ TEST(GlProgramTests, SpliceInsertsIncludesAndDefines) {
   ASSERT_TRUE(src.ok()) << src.error().message;
   EXPECT_EQ(
       src->rfind(
-          "#version 330 core\n#define ACLIGHT_TRUNCATE_BYTES 1\n#define ACLIGHT_UBO_LAYOUT_A 1\n",
+          "#version 410 core\n#define ACLIGHT_TRUNCATE_BYTES 1\n#define ACLIGHT_UBO_LAYOUT_A 1\n",
           0),
       0u);
   EXPECT_EQ(src->find("#include"), std::string::npos);
@@ -54,5 +55,5 @@ TEST(GlProgramTests, SpliceInsertsIncludesAndDefines) {
   EXPECT_EQ(src->find("vec3 acl_light(vec3 n, vec3 p)", first + 1), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight
