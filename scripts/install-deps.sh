@@ -12,7 +12,8 @@ packages=(
   libpng-dev libcairo2-dev fonts-dejavu-core
   libjpeg62-turbo-dev libsquish-dev  # CUSTOM_RAW_JPEG textures; libsquish: an independent DXT decoder for the tests
   libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL on llvmpipe
-  glslang-tools                      # glslangValidator checks every shader
+  glslang-tools spirv-tools          # glslangValidator checks every shader; spirv-val the SPIR-V
+  glslang-dev libspirv-cross-c-shared-dev  # `aclight shaders --spirv/--hlsl/--msl` (glslang, SPIRV-Cross)
   mono-mcs mono-runtime              # the C# binding test (tests/csharp): mcs and mono
   python3                            # the module-graph check and the terrain reference (ctest)
   libcpp-httplib-dev chromium        # `aclight view` (header-only HTTP server) and its browser test

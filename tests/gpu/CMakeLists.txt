@@ -3,10 +3,11 @@ if(TARGET aclight_gl)
   # GL tests: real OpenGL on llvmpipe through EGL (they skip only when no EGL device exists).
   add_executable(test_gl gl_program_test.cpp gl_parity_test.cpp gl_render_test.cpp gl_cli_test.cpp
     gl_fog_test.cpp gl_lod_test.cpp gl_sky_pass_test.cpp gl_objects_test.cpp gl_scene_cli_test.cpp
-    scene_test_assets.cpp gl_terrain_texture_test.cpp)
+    scene_test_assets.cpp gl_terrain_texture_test.cpp shaders_cli_test.cpp)
   target_link_libraries(test_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
   aclight_test_program(test_gl)
   target_compile_definitions(test_gl PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             ACLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                              ACLIGHT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   if(TARGET aclight_cli)
     # The done-when check runs the real command line.
@@ -44,5 +45,31 @@ if(TARGET aclight_gl)
         endforeach()
       endif()
     endforeach()
+
+    # `aclight shaders` (docs/gpu.md "Exporting the shaders"): what it writes compiles as written,
+    # with each define set, and goes on through SPIR-V to HLSL and MSL (cmake/ShaderExportCheck.cmake).
+    # One model per define set: retail-terrain truncates, legacy-mesh lights per pixel, Layout A.
+    if(TARGET aclight_cli)
+      find_program(SPIRV_VAL spirv-val)
+      set(ACLIGHT_SHADER_EXPORTS
+        "retail-terrain|B|ACLIGHT_TRUNCATE_BYTES|--spirv,--hlsl,--msl"
+        "legacy-mesh|A|ACLIGHT_PER_PIXEL,ACLIGHT_UBO_LAYOUT_A|--hlsl,--msl"
+        "retail-object|B||")
+      foreach(export IN LISTS ACLIGHT_SHADER_EXPORTS)
+        string(REPLACE "|" ";" fields "${export}")
+        list(GET fields 0 model)
+        list(GET fields 1 layout)
+        list(GET fields 2 defines)
+        list(GET fields 3 flags)
+        string(REPLACE "," ";" defines "${defines}")
+        string(REPLACE "," ";" flags "${flags}")
+        add_test(NAME shaders.export.${model}.${layout}
+          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:aclight_cli> -DVALIDATOR=${GLSLANG_VALIDATOR}
+                  -DSPIRV_VAL=${SPIRV_VAL} -DMODEL=${model} -DLAYOUT=${layout}
+                  "-DDEFINES=${defines}" "-DFLAGS=${flags}"
+                  -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/shaders_export/${model}.${layout}
+                  -P ${PROJECT_SOURCE_DIR}/cmake/ShaderExportCheck.cmake)
+      endforeach()
+    endif()
   endif()
 endif()

@@ -26,3 +26,12 @@ if(TARGET aclight_gl)
   target_link_libraries(aclight_cli PRIVATE Threads::Threads ZLIB::ZLIB)  # view_png.cpp
   aclight_embed(aclight_cli view_html ${PROJECT_SOURCE_DIR}/web/view.html)
 endif()
+# `shaders --spirv/--hlsl/--msl` (docs/gpu.md "Exporting the shaders"): glslang's library for
+# GLSL → SPIR-V (Debian glslang-dev, static archives with SPIRV-Tools') and SPIRV-Cross's C
+# library for SPIR-V → HLSL/MSL (Debian libspirv-cross-c-shared-dev).
+if(TARGET aclight_gl)
+  find_package(glslang CONFIG REQUIRED)
+  pkg_check_modules(SPIRV_CROSS REQUIRED IMPORTED_TARGET spirv-cross-c-shared)
+  target_link_libraries(aclight_cli PRIVATE glslang::glslang glslang::SPIRV
+                        glslang::glslang-default-resource-limits PkgConfig::SPIRV_CROSS)
+endif()
