@@ -1,7 +1,8 @@
 """The page of `aclight view` in a real browser (docs/view.md): headless Chromium driven through
 the DevTools protocol over --remote-debugging-pipe (no Python packages needed). Loads the page,
 drags the time slider with the mouse, checks that the picture changed while dragging, that the
-image the page shows is byte for byte /frame for the slider's time, and saves a screenshot.
+image the page shows is byte for byte /frame for the slider's time, turns the orbit camera by
+dragging the picture, and saves a screenshot.
 Usage: view_browser_test.py ACLIGHT CHROMIUM TMPDIR SCREENSHOT.png"""
 import base64
 import json
@@ -152,6 +153,38 @@ try:
     check(abs(sky_t - t) < 1e-3, "the slider's value is the day fraction (/sky t = %s)" % sky_t)
     check(browser.wait("document.getElementById('curves').naturalWidth > 0"),
           "the day's curves image is shown")
+    # Orbit: the view starts where the perspective camera is, then dragging the picture turns it.
+    browser.js("(() => { const v = document.getElementById('view'); v.value = 'orbit';"
+               " v.dispatchEvent(new Event('change')); })()")
+    check(browser.wait(SETTLED + " && aclightView.shownUrl.includes('eye=')"),
+          "the orbit view shows a frame from an eye point")
+    orbit_url = browser.js("aclightView.shownUrl")
+    orbit_first = base64.b64decode(browser.js(SHOWN_BYTES))
+    frames_before = browser.js("aclightView.frames")
+    r = browser.js("(() => { const b = document.getElementById('frame').getBoundingClientRect();"
+                   " return [b.left, b.top, b.width, b.height]; })()")
+    x0, y0 = r[0] + r[2] * 0.5, r[1] + r[3] * 0.5
+    browser.call("Input.dispatchMouseEvent", {"type": "mousePressed", "x": x0, "y": y0,
+                                              "button": "left", "clickCount": 1})
+    for k in range(1, 9):
+        browser.call("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x0 + k * 20,
+                                                  "y": y0 - k * 4, "button": "left", "buttons": 1})
+        time.sleep(0.3)
+    orbit_frames = browser.js("aclightView.frames") - frames_before
+    browser.call("Input.dispatchMouseEvent", {"type": "mouseReleased", "x": x0 + 160,
+                                              "y": y0 - 32, "button": "left", "clickCount": 1})
+    check(orbit_frames >= 1, "the picture updated while dragging the orbit (%d frames)"
+          % orbit_frames)
+    check(browser.wait(SETTLED), "the page settles on the orbit frame")
+    turned_url = browser.js("aclightView.shownUrl")
+    turned = base64.b64decode(browser.js(SHOWN_BYTES))
+    check(turned_url != orbit_url and turned != orbit_first,
+          "dragging moved the eye and changed the picture (%s)" % turned_url)
+    status, body, _ = server.get(turned_url)
+    check(status == 200 and body == turned, "the orbit frame shown is byte for byte /frame")
+    browser.js("(() => { const v = document.getElementById('view'); v.value = 'perspective';"
+               " v.dispatchEvent(new Event('change')); })()")
+    check(browser.wait(SETTLED), "back to the perspective view")
     png = base64.b64decode(browser.call("Page.captureScreenshot", {"format": "png"})["data"])
     os.makedirs(os.path.dirname(os.path.abspath(shot)), exist_ok=True)
     with open(shot, "wb") as f:

@@ -2,6 +2,7 @@
 pixels == those of the PNG `aclight render` writes for the same parameters, /sky == `aclight sky --json`,
 /curves == `aclight curves -o`; bad parameters are 400 with a message and the server lives on;
 SIGTERM stops it cleanly. Usage: view_endpoints_test.py ACLIGHT TMPDIR"""
+import json
 import os
 import subprocess
 import sys
@@ -84,6 +85,9 @@ try:
         ("/frame?t=0.5&view=side", b"--view"),
         ("/frame?t=0.5&eye=1,2,3&lod=full", b"--eye and --target"),
         ("/frame?t=0.5&fov=wide", b"fov"),
+        ("/frame?t=0.5&objects=on", b"without --portal"),
+        ("/frame?t=0.5&objects=yes", b"objects: on or off"),
+        ("/frame?t=0.5&sky=retail", b"--portal"),
         ("/sky?t=abc", b"not a finite number"),
         ("/sky?t=0.5&group=20", b"day group 20"),
         ("/curves?group=x", b"--group"),
@@ -96,8 +100,45 @@ try:
     check(status == 404, "/nothing -> 404")
     status, body, _ = server.get("/frame?t=0.5")
     check(status == 200, "the server still serves frames after the bad requests")
+    # /region: the builtin landscape is 4 x 4 landblocks of 192 units, so its box (the orbit
+    # camera's) is 768 units wide and deep; flat terrain is level ground at z = 0.
+    status, body, _ = server.get("/region")
+    scenes = json.loads(body)["scenes"]
+    b, f = scenes["builtin"], scenes["flat"]
+    check(b["max"][0] - b["min"][0] == 768 and b["max"][1] - b["min"][1] == 768 and
+          b["max"][2] > b["min"][2], "/region scenes.builtin is the 4 x 4 landscape's box (%s)" % b)
+    check(f["min"][2] == 0 and f["max"][2] == 0, "/region scenes.flat is level at z = 0 (%s)" % f)
 finally:
     code, rest = server.stop()
 check(code == 0 and "stopped" in rest, "SIGTERM stops the server (exit %s)" % code)
+
+# With --portal: /frame draws what `render --portal` draws (the sky pass, retail terrain
+# textures, and the static objects when asked for).
+assets = os.path.join(tmp, "assets")
+run("synth", "assets", "-o", assets)
+portal = os.path.join(assets, "client_portal.dat")
+server = ViewServer(cli, extra=("--portal", portal))
+try:
+    for q in [{"t": "0.5", "view": "perspective", "size": "320x180", "objects": "on"},
+              {"t": "0.3", "view": "perspective", "size": "256x144", "sky": "none",
+               "albedo": "palette", "objects": "off"}]:
+        status, body, _ = server.get("/frame?" + urllib.parse.urlencode(q))
+        out = os.path.join(tmp, "render_portal.png")
+        args = ["render", "builtin", "-o", out, "--portal", portal]
+        for k, v in q.items():
+            if k == "objects":
+                args += ["--objects"] if v == "on" else []
+            else:
+                args += ["--" + k, v]
+        run(*args)
+        with open(out, "rb") as fh:
+            expected = fh.read()
+        check(status == 200 and png_pixels(body) == png_pixels(expected),
+              "/frame %s with --portal == render %s" % (q, " ".join(args[3:])))
+    status, body, _ = server.get("/region")
+    check(json.loads(body)["portal"] == portal, "/region names the portal")
+finally:
+    code, rest = server.stop()
+check(code == 0, "the --portal server stops on SIGTERM (exit %s)" % code)
 print("%d failures" % len(failures))
 sys.exit(1 if failures else 0)

@@ -8,8 +8,8 @@ import urllib.request
 
 
 class ViewServer:
-    def __init__(self, cli, region="builtin"):
-        self.proc = subprocess.Popen([cli, "view", region, "--port", "0"],
+    def __init__(self, cli, region="builtin", extra=()):
+        self.proc = subprocess.Popen([cli, "view", region, "--port", "0", *extra],
                                      stderr=subprocess.PIPE, text=True)
         line = self.proc.stderr.readline()
         m = re.search(r"http://127\.0\.0\.1:(\d+)/", line)

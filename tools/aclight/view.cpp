@@ -31,9 +31,7 @@ namespace aclight::cli {
 inline namespace ACLIGHT_FILE_LOCAL {
 
 struct ViewArgs {
-  std::string region;
-  std::string portal;
-  std::string cell;
+  ViewSources sources;  // REGION, --portal, --cell
   int port = 8642;
 };
 
@@ -51,7 +49,32 @@ int status_of(const Error& e) {
   return e.code == ErrorCode::kGl ? 500 : 400;
 }
 
-nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a) {
+// The world-space box of each terrain's default scene (all blocks at full detail), which the
+// page's orbit camera turns around: {"builtin": {"min": [x, y, z], "max": [x, y, z]}, ...}.
+nlohmann::ordered_json scene_bounds_json(const Region& region, const ViewSources& sources) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  const std::vector<std::pair<std::string, std::string>> terrains = {
+      {"builtin", "builtin"}, {"flat", "flat"}, {"cell", sources.cell}};
+  for (const auto& [name, terrain] : terrains) {
+    if (terrain.empty()) continue;
+    TerrainArgs args;
+    args.terrain = terrain;
+    args.lod = "full";
+    auto scene = load_terrain_scene(region, args);
+    if (!scene) continue;  // /frame reports the same error when the terrain is asked for
+    const Bounds3& b = scene->bounds;
+    out[name] = {{"min",
+                  {json_float(b.min.x + scene->origin_x), json_float(b.min.y + scene->origin_y),
+                   json_float(b.min.z)}},
+                 {"max",
+                  {json_float(b.max.x + scene->origin_x), json_float(b.max.y + scene->origin_y),
+                   json_float(b.max.z)}}};
+  }
+  return out;
+}
+
+nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a,
+                                   const nlohmann::ordered_json& scenes) {
   nlohmann::ordered_json j;
   j["name"] = region.name;
   nlohmann::ordered_json groups = nlohmann::ordered_json::array();
@@ -62,8 +85,10 @@ nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a) {
   nlohmann::ordered_json models = nlohmann::ordered_json::array();
   for (std::string_view n : lighting_model_names()) models.push_back(std::string(n));
   j["models"] = std::move(models);
-  j["terrains"] = a.cell.empty() ? nlohmann::ordered_json::array({"builtin", "flat"})
-                                 : nlohmann::ordered_json::array({"builtin", "flat", "cell"});
+  j["terrains"] = a.sources.cell.empty()
+                      ? nlohmann::ordered_json::array({"builtin", "flat"})
+                      : nlohmann::ordered_json::array({"builtin", "flat", "cell"});
+  j["scenes"] = scenes;
   j["day_length"] = region.game_time.day_length;
   j["zero_time_of_year"] = region.game_time.zero_time_of_year;
   nlohmann::ordered_json hours = nlohmann::ordered_json::array();
@@ -71,16 +96,17 @@ nlohmann::ordered_json region_json(const Region& region, const ViewArgs& a) {
     hours.push_back(
         {{"start", json_float(h.start)}, {"is_night", h.is_night != 0}, {"name", h.name}});
   j["times_of_day"] = std::move(hours);
-  j["portal"] = a.portal;
-  j["cell"] = a.cell;
+  j["portal"] = a.sources.portal;
+  j["cell"] = a.sources.cell;
   return j;
 }
 
 int run(const ViewArgs& a) {
   if (a.port < 0 || a.port > 65535) return fail_usage("--port: 0..65535");
-  auto loaded = load_region(a.region);
+  auto loaded = load_region(a.sources.region);
   if (!loaded) return fail(loaded.error());
   const Region region = std::move(loaded).value();
+  const nlohmann::ordered_json scenes = scene_bounds_json(region, a.sources);
 
   // SIGINT and SIGTERM are taken by one thread (sigwait) that stops the server; every other
   // thread, created after this, has them blocked.
@@ -105,7 +131,7 @@ int run(const ViewArgs& a) {
                     "text/html; charset=utf-8");
   });
   server.Get("/region", [&](const httplib::Request&, httplib::Response& res) {
-    res.set_content(region_json(region, a).dump(2) + "\n", "application/json");
+    res.set_content(region_json(region, a, scenes).dump(2) + "\n", "application/json");
   });
   server.Get("/sky", [&](const httplib::Request& req, httplib::Response& res) {
     auto moment = sky_moment(query_of(req));
@@ -125,7 +151,7 @@ int run(const ViewArgs& a) {
                     "image/png");
   });
   server.Get("/frame", [&](const httplib::Request& req, httplib::Response& res) {
-    auto params = frame_params(query_of(req), a.cell);
+    auto params = frame_params(query_of(req), a.sources);
     if (!params) return send_error(res, 400, params.error());
     auto png = worker.run([&](FrameSession& session) -> Result<std::vector<std::uint8_t>> {
       ACLIGHT_TRY_ASSIGN(RgbaImage image, render_frame(region, *params, session));
@@ -178,11 +204,13 @@ CommandRegistrar reg{
     "view", "serve the interactive page (time slider, exact frames) on 127.0.0.1",
     [](CLI::App& app) -> Runner {
       auto a = std::make_shared<ViewArgs>();
-      app.add_option("REGION", a->region, "client_portal.dat, region JSON, or builtin")->required();
-      app.add_option("--portal", a->portal,
-                     "client_portal.dat for portal assets (listed by /region; no view pass reads "
-                     "it yet)");
-      app.add_option("--cell", a->cell, "client_cell_1.dat: the page's terrain=cell source");
+      app.add_option("REGION", a->sources.region, "client_portal.dat, region JSON, or builtin")
+          ->required();
+      app.add_option("--portal", a->sources.portal,
+                     "client_portal.dat: the sky pass, static objects and terrain textures of "
+                     "/frame, as render --portal");
+      app.add_option("--cell", a->sources.cell,
+                     "client_cell_1.dat: the page's terrain=cell source");
       app.add_option("--port", a->port, "TCP port on 127.0.0.1; 0 picks a free one")
           ->capture_default_str();
       return [a] { return run(*a); };

@@ -42,11 +42,14 @@ Result<MomentArgs> moment_args(const Query& query) {
 
 }  // namespace ACLIGHT_FILE_LOCAL
 
-Result<FrameParams> frame_params(const Query& query, const std::string& cell_dat) {
-  ACLIGHT_TRY(
-      check_names(query, {"t", "time", "group", "model", "compare", "terrain", "block", "blocks",
-                          "lod", "albedo", "view", "eye", "target", "fov", "size", "fog", "sky"}));
+Result<FrameParams> frame_params(const Query& query, const ViewSources& sources) {
+  ACLIGHT_TRY(check_names(
+      query, {"t", "time", "group", "model", "compare", "terrain", "block", "blocks", "lod",
+              "albedo", "view", "eye", "target", "fov", "size", "fog", "sky", "objects"}));
+  const std::string& cell_dat = sources.cell;
   FrameParams p;
+  p.region_arg = sources.region;
+  p.scene.portal = sources.portal;
   ACLIGHT_TRY_ASSIGN(p.moment, moment_args(query));
   take(query, "model", p.model);
   take(query, "compare", p.compare);
@@ -82,6 +85,13 @@ Result<FrameParams> frame_params(const Query& query, const std::string& cell_dat
   }
   take(query, "fog", p.fog);
   take(query, "sky", p.scene.sky);
+  if (auto it = query.find("objects"); it != query.end()) {
+    if (it->second != "on" && it->second != "off")
+      return bad("objects: on or off, got \"" + it->second + "\"");
+    if (it->second == "on" && sources.portal.empty())
+      return bad("objects=on: the server was started without --portal P.dat");
+    p.scene.objects = it->second == "on";
+  }
   return p;
 }
 
