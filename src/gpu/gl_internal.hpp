@@ -15,6 +15,7 @@
 #include "aclight/gl_renderer.hpp"
 #include "aclight/gl_shaders.hpp"
 #include "aclight/gl_testing.hpp"
+#include "aclight/surface.hpp"
 
 namespace aclight {
 
@@ -41,6 +42,21 @@ struct Framebuffer {
 };
 // The framebuffer's colour attachment as an image, rows top to bottom.
 RgbaImage read_framebuffer(const Framebuffer& fb);
+
+// A surface's D3D blend factor (docs/assets.md "Drawing a Surface") as glBlendFunc's.
+inline GLenum gl_blend_factor(BlendFactor f) {
+  switch (f) {
+    case BlendFactor::kZero:
+      return GL_ZERO;
+    case BlendFactor::kOne:
+      return GL_ONE;
+    case BlendFactor::kSrcAlpha:
+      return GL_SRC_ALPHA;
+    case BlendFactor::kInvSrcAlpha:
+      return GL_ONE_MINUS_SRC_ALPHA;
+  }
+  return GL_ONE;
+}
 
 }  // namespace gl_detail
 }  // namespace aclight

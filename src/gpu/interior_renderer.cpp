@@ -99,22 +99,6 @@ void Texture::upload(const RgbaImage& image, bool wrap) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, address);
 }
 
-namespace {
-GLenum gl_blend(BlendFactor f) {
-  switch (f) {
-    case BlendFactor::kZero:
-      return GL_ZERO;
-    case BlendFactor::kOne:
-      return GL_ONE;
-    case BlendFactor::kSrcAlpha:
-      return GL_SRC_ALPHA;
-    case BlendFactor::kInvSrcAlpha:
-      return GL_ONE_MINUS_SRC_ALPHA;
-  }
-  return GL_ONE;
-}
-}  // namespace
-
 void set_surface_state(GLuint p, const InteriorDraw& d, const Texture* texture) {
   glUniform1i(glGetUniformLocation(p, "u_textured"), texture != nullptr ? 1 : 0);
   glUniform1i(glGetUniformLocation(p, "u_texture"), 0);
@@ -127,7 +111,7 @@ void set_surface_state(GLuint p, const InteriorDraw& d, const Texture* texture) 
   glUniform1f(glGetUniformLocation(p, "u_alpha_ref"), static_cast<float>(s.alpha_ref) / 255.0f);
   if (s.blend) {
     glEnable(GL_BLEND);
-    glBlendFunc(gl_blend(s.src_blend), gl_blend(s.dst_blend));
+    glBlendFunc(gl_detail::gl_blend_factor(s.src_blend), gl_detail::gl_blend_factor(s.dst_blend));
   } else {
     glDisable(GL_BLEND);
   }

@@ -18,20 +18,6 @@ using object_detail::GpuSubset;
 
 namespace {
 
-GLenum blend_factor(BlendFactor f) {
-  switch (f) {
-    case BlendFactor::kZero:
-      return GL_ZERO;
-    case BlendFactor::kOne:
-      return GL_ONE;
-    case BlendFactor::kSrcAlpha:
-      return GL_SRC_ALPHA;
-    case BlendFactor::kInvSrcAlpha:
-      return GL_ONE_MINUS_SRC_ALPHA;
-  }
-  return GL_ONE;
-}
-
 // The projection with its far plane moved to far × k (GameSky::Draw's zfar × 4), for the
 // perspective and orthographic matrices camera.cpp builds.
 Mat4 far_scaled(const Mat4& proj, float k) {
@@ -178,7 +164,8 @@ Status ObjectRenderer::draw(std::span<const ObjectDraw> draws, const Pass& pass)
     glUniform1i(loc_fog, pass.fog && st.fog_alpha ? 1 : 0);
     if (st.blend) {
       glEnable(GL_BLEND);
-      glBlendFunc(blend_factor(st.src_blend), blend_factor(st.dst_blend));
+      glBlendFunc(gl_detail::gl_blend_factor(st.src_blend),
+                  gl_detail::gl_blend_factor(st.dst_blend));
     } else {
       glDisable(GL_BLEND);
     }
