@@ -12,6 +12,26 @@
 
 namespace aclight::test {
 
+// `g` and a solid-colour kSquareSurface in a dat of their own, opened from memory.
+static std::shared_ptr<const AssetCache> solid_mesh_assets(const GfxObj& g, std::uint32_t color,
+                                                           float luminosity, float translucency) {
+  Surface surf;
+  surf.id = kSquareSurface;
+  surf.type = kSurfaceBase1Solid;
+  surf.color = color;
+  surf.luminosity = luminosity;
+  surf.translucency = translucency;
+  surf.diffuse = 1.0f;
+  DatWriter w;
+  w.add(g.id, encode_gfxobj(g));
+  w.add(kSquareSurface, encode_surface(surf));
+  auto bytes = w.build();
+  if (!bytes) throw std::runtime_error(bytes.error().message);
+  auto dat = DatFile::open_memory(std::move(*bytes));
+  if (!dat) throw std::runtime_error(dat.error().message);
+  return std::make_shared<const AssetCache>(std::move(*dat), std::nullopt);
+}
+
 std::shared_ptr<const AssetCache> square_assets(const SquareSpec& s) {
   GfxObj g;
   g.id = kSquareGfxObj;
@@ -42,21 +62,7 @@ std::shared_ptr<const AssetCache> square_assets(const SquareSpec& s) {
   node.sphere = Sphere{Vec3{0.0f, 0.0f, s.z}, h * 1.5f};
   node.polygons = {0};
   g.drawing_bsp.nodes.push_back(node);
-  Surface surf;
-  surf.id = kSquareSurface;
-  surf.type = kSurfaceBase1Solid;
-  surf.color = s.color;
-  surf.luminosity = s.luminosity;
-  surf.translucency = s.translucency;
-  surf.diffuse = 1.0f;
-  DatWriter w;
-  w.add(kSquareGfxObj, encode_gfxobj(g));
-  w.add(kSquareSurface, encode_surface(surf));
-  auto bytes = w.build();
-  if (!bytes) throw std::runtime_error(bytes.error().message);
-  auto dat = DatFile::open_memory(std::move(*bytes));
-  if (!dat) throw std::runtime_error(dat.error().message);
-  return std::make_shared<const AssetCache>(std::move(*dat), std::nullopt);
+  return solid_mesh_assets(g, s.color, s.luminosity, s.translucency);
 }
 
 std::shared_ptr<const AssetCache> grid_assets(const GridSpec& s) {
@@ -92,20 +98,7 @@ std::shared_ptr<const AssetCache> grid_assets(const GridSpec& s) {
   node.plane = polygon_plane(g.vertices, g.polygons[0]);
   node.sphere = Sphere{Vec3{s.x0 + 2.0f * s.step, s.y0 + 2.0f * s.step, 0.0f}, 4.0f * s.step};
   g.drawing_bsp.nodes.push_back(node);
-  Surface surf;
-  surf.id = kSquareSurface;
-  surf.type = kSurfaceBase1Solid;
-  surf.color = s.color;
-  surf.luminosity = s.luminosity;
-  surf.diffuse = 1.0f;
-  DatWriter w;
-  w.add(kGridGfxObj, encode_gfxobj(g));
-  w.add(kSquareSurface, encode_surface(surf));
-  auto bytes = w.build();
-  if (!bytes) throw std::runtime_error(bytes.error().message);
-  auto dat = DatFile::open_memory(std::move(*bytes));
-  if (!dat) throw std::runtime_error(dat.error().message);
-  return std::make_shared<const AssetCache>(std::move(*dat), std::nullopt);
+  return solid_mesh_assets(g, s.color, s.luminosity, 0.0f);
 }
 
 }  // namespace aclight::test
