@@ -58,6 +58,18 @@ struct DatCheckTypeStats {
   std::size_t missing = 0;     // decoded, but naming a record the dat does not hold
   std::uint64_t bytes = 0;     // record bytes read (inflated)
   double seconds = 0.0;        // time spent on these records, summed over the threads
+
+  // Adds `o`'s counts, bytes and seconds (the type stays): per-thread tallies, or a total row.
+  DatCheckTypeStats& operator+=(const DatCheckTypeStats& o) {
+    count += o.count;
+    decoded += o.decoded;
+    round_trip += o.round_trip;
+    failed += o.failed;
+    missing += o.missing;
+    bytes += o.bytes;
+    seconds += o.seconds;
+    return *this;
+  }
 };
 
 struct DatCheckOptions {

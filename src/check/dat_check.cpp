@@ -84,17 +84,7 @@ void check_one(const DatFile& dat, const DatEntry& entry, AssetType type, const 
 }
 
 void merge(Tally& into, Tally&& from) {
-  for (std::size_t t = 0; t < kTypeCount; ++t) {
-    DatCheckTypeStats& a = into.types[t];
-    const DatCheckTypeStats& b = from.types[t];
-    a.count += b.count;
-    a.decoded += b.decoded;
-    a.round_trip += b.round_trip;
-    a.failed += b.failed;
-    a.missing += b.missing;
-    a.bytes += b.bytes;
-    a.seconds += b.seconds;
-  }
+  for (std::size_t t = 0; t < kTypeCount; ++t) into.types[t] += from.types[t];
   auto append = [](std::vector<DatCheckIssue>& to, std::vector<DatCheckIssue>& v) {
     to.insert(to.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
   };

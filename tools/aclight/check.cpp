@@ -134,13 +134,7 @@ void print_table(const std::string& path, const aclight::DatCheckReport& r, bool
     std::printf("%-16s %9zu %9zu %10zu %7zu %8zu %13llu %9.3f\n", aclight::asset_type_name(t.type),
                 t.count, t.decoded, t.round_trip, t.failed, t.missing,
                 static_cast<unsigned long long>(t.bytes), t.seconds);
-    sum.count += t.count;
-    sum.decoded += t.decoded;
-    sum.round_trip += t.round_trip;
-    sum.failed += t.failed;
-    sum.missing += t.missing;
-    sum.bytes += t.bytes;
-    sum.seconds += t.seconds;
+    sum += t;
   }
   std::printf("%-16s %9zu %9zu %10zu %7zu %8zu %13llu %9.3f\n", "total", sum.count, sum.decoded,
               sum.round_trip, sum.failed, sum.missing, static_cast<unsigned long long>(sum.bytes),
