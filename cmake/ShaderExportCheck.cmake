@@ -5,6 +5,7 @@
 #   written, starts with `#version 410 core`, has no `#include` left, and carries exactly the
 #   defines DEFINES (and none of the other two);
 # - with --spirv, each NAME.spv passes SPIRV_VAL (spirv-val) when given;
+# - with --hlsl, each NAME.hlsl compiles as HLSL (glslangValidator -D, entry main);
 # - with --hlsl / --msl, each NAME.hlsl / NAME.metal has its entry point, its stage's system
 #   values, `precise` arithmetic (not in the NON-RETAIL gradient sky.frag), and the uniform blocks with their std140 offsets (ubo.hpp:
 #   cell_ambient 0, lights 16, ndotl_floor 272, ceiling 276, light_count 280, layout 284,
@@ -99,6 +100,13 @@ foreach(program IN LISTS programs)
       if((name IN_LIST scene_stages AND NOT name STREQUAL "sky.frag") OR
          name IN_LIST hardware_stages)
         expect_in("${hlsl}" "precise float" ${name}.hlsl)
+      endif()
+      # Compiled as HLSL by glslang's HLSL front end (no fxc or dxc in Debian 12), entry main.
+      execute_process(COMMAND ${VALIDATOR} -D -e main -S ${stage} -V -o ${path}.hlsl.spv
+                              ${path}.hlsl
+                      RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+      if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "glslangValidator -D (HLSL) rejects ${name}.hlsl:\n${log}")
       endif()
     endif()
 
