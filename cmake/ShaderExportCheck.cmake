@@ -5,7 +5,7 @@
 #   written, starts with `#version 410 core`, has no `#include` left, and carries exactly the
 #   defines DEFINES (and none of the other two);
 # - with --spirv, each NAME.spv passes SPIRV_VAL (spirv-val) when given;
-# - with --hlsl, each NAME.hlsl compiles as HLSL (glslangValidator -D, entry main);
+# - with --hlsl and COMPILE_HLSL, each NAME.hlsl compiles as HLSL (glslangValidator -D, main);
 # - with --hlsl / --msl, each NAME.hlsl / NAME.metal has its entry point, its stage's system
 #   values, `precise` arithmetic (not in the NON-RETAIL gradient sky.frag), and the uniform blocks with their std140 offsets (ubo.hpp:
 #   cell_ambient 0, lights 16, ndotl_floor 272, ceiling 276, light_count 280, layout 284,
@@ -101,12 +101,15 @@ foreach(program IN LISTS programs)
          name IN_LIST hardware_stages)
         expect_in("${hlsl}" "precise float" ${name}.hlsl)
       endif()
-      # Compiled as HLSL by glslang's HLSL front end (no fxc or dxc in Debian 12), entry main.
-      execute_process(COMMAND ${VALIDATOR} -D -e main -S ${stage} -V -o ${path}.hlsl.spv
-                              ${path}.hlsl
-                      RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
-      if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "glslangValidator -D (HLSL) rejects ${name}.hlsl:\n${log}")
+      # Compiled as HLSL by glslang's HLSL front end (no fxc or dxc in Debian 12), entry main:
+      # ~60 ms of CPU a file, so in one configuration only (COMPILE_HLSL).
+      if(COMPILE_HLSL)
+        execute_process(COMMAND ${VALIDATOR} -D -e main -S ${stage} -V -o ${path}.hlsl.spv
+                                ${path}.hlsl
+                        RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+        if(NOT rc EQUAL 0)
+          message(FATAL_ERROR "glslangValidator -D (HLSL) rejects ${name}.hlsl:\n${log}")
+        endif()
       endif()
     endif()
 

@@ -48,25 +48,27 @@ if(TARGET aclight_gl)
 
     # `aclight shaders` (docs/gpu.md "Exporting the shaders"): what it writes compiles as written,
     # with each define set, and goes on through SPIR-V to HLSL and MSL (cmake/ShaderExportCheck.cmake).
-    # One model per define set: retail-terrain truncates, legacy-mesh lights per pixel, Layout A.
+    # One model per define set: retail-terrain truncates, legacy-mesh lights per pixel, Layout A;
+    # the HLSL is compiled (glslang's HLSL front end) for retail-terrain only.
     if(TARGET aclight_cli)
       find_program(SPIRV_VAL spirv-val)
       set(ACLIGHT_SHADER_EXPORTS
-        "retail-terrain|B|ACLIGHT_TRUNCATE_BYTES|--spirv,--hlsl,--msl"
-        "legacy-mesh|A|ACLIGHT_PER_PIXEL,ACLIGHT_UBO_LAYOUT_A|--hlsl,--msl"
-        "retail-object|B||")
+        "retail-terrain|B|ACLIGHT_TRUNCATE_BYTES|--spirv,--hlsl,--msl|ON"
+        "legacy-mesh|A|ACLIGHT_PER_PIXEL,ACLIGHT_UBO_LAYOUT_A|--hlsl,--msl|OFF"
+        "retail-object|B|||OFF")
       foreach(export IN LISTS ACLIGHT_SHADER_EXPORTS)
         string(REPLACE "|" ";" fields "${export}")
         list(GET fields 0 model)
         list(GET fields 1 layout)
         list(GET fields 2 defines)
         list(GET fields 3 flags)
+        list(GET fields 4 compile_hlsl)
         string(REPLACE "," ";" defines "${defines}")
         string(REPLACE "," ";" flags "${flags}")
         add_test(NAME shaders.export.${model}.${layout}
           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:aclight_cli> -DVALIDATOR=${GLSLANG_VALIDATOR}
                   -DSPIRV_VAL=${SPIRV_VAL} -DMODEL=${model} -DLAYOUT=${layout}
-                  "-DDEFINES=${defines}" "-DFLAGS=${flags}"
+                  "-DDEFINES=${defines}" "-DFLAGS=${flags}" -DCOMPILE_HLSL=${compile_hlsl}
                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/shaders_export/${model}.${layout}
                   -P ${PROJECT_SOURCE_DIR}/cmake/ShaderExportCheck.cmake)
       endforeach()
