@@ -108,7 +108,8 @@ Result<std::string> spirv_to_source(const std::vector<std::uint32_t>& spirv, boo
   if (spvc_compiler_install_compiler_options(compiler, options) != SPVC_SUCCESS)
     return failed("rejected the options");
   const SpvExecutionModel model = fragment ? SpvExecutionModelFragment : SpvExecutionModelVertex;
-  if (spvc_compiler_rename_entry_point(compiler, "main", entry.c_str(), model) != SPVC_SUCCESS)
+  if (target == CrossTarget::kMsl &&
+      spvc_compiler_rename_entry_point(compiler, "main", entry.c_str(), model) != SPVC_SUCCESS)
     return failed("could not rename the entry point");
   const char* out = nullptr;
   if (spvc_compiler_compile(compiler, &out) != SPVC_SUCCESS || out == nullptr)

@@ -32,8 +32,9 @@ Result<std::vector<std::uint32_t>> glsl_to_spirv(const GlslangProcess& process,
                                                  const std::string& source, bool fragment,
                                                  const std::string& name);
 
-// SPIR-V → HLSL (shader model 5.0) or MSL (SPIRV-Cross's default version), with the entry point
-// renamed from `main` to `entry` so the stages of every program can share one library.
+// SPIR-V → HLSL (shader model 5.0) or MSL (SPIRV-Cross's default version). MSL's entry point is
+// renamed from `main` to `entry`, so every stage of every program can share one Metal library;
+// HLSL's stays `main` (a Direct3D compiler takes it as its -E argument, one file per stage).
 Result<std::string> spirv_to_source(const std::vector<std::uint32_t>& spirv, bool fragment,
                                     CrossTarget target, const std::string& entry,
                                     const std::string& name);

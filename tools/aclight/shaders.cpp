@@ -90,7 +90,7 @@ int run_shaders(const ShadersArgs& a) {
       const std::string entry = program + "_" + stage;
       if (a.hlsl) {
         Result<std::string> hlsl =
-            spirv_to_source(*spirv, fragment, CrossTarget::kHlsl, entry, stem);
+            spirv_to_source(*spirv, fragment, CrossTarget::kHlsl, "main", stem);
         if (!hlsl) return fail(hlsl.error());
         files.push_back({stem + ".hlsl", text_bytes(*hlsl)});
       }
