@@ -1,9 +1,11 @@
-// Colour-bias report between two images (`aclight diff A.png B.png`, issue 5): per-channel mean
-// shift, CIE ΔE2000 statistics and a warmer/cooler verdict, for checking a port's output against
-// a retail screenshot. Definitions (colour pipeline, percentile rule, verdict threshold) are in
-// docs/diff.md.
+// Colour-bias report between two images (`aclight diff A.png B.png`, issues 5 and 15): per-channel
+// mean shift, CIE ΔE2000 statistics, a warmer/cooler and a lighter/darker verdict, an optional
+// mask and a per-pixel ΔE2000 heat map, for checking a port's output against a retail screenshot.
+// Definitions (colour pipeline, percentile rule, verdict thresholds, mask rule, heat-map scale)
+// are in docs/diff.md.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -36,10 +38,26 @@ ACLIGHT_API std::string_view warmth_verdict_name(WarmthVerdict v);  // "neutral"
 // Mean |warmth| (bytes) at or below which the verdict is neutral.
 inline constexpr double kWarmthThreshold = 1.0;
 
+enum class BrightnessVerdict : std::uint8_t { kSame, kLighter, kDarker };
+// "same", "lighter", "darker"
+ACLIGHT_API std::string_view brightness_verdict_name(BrightnessVerdict v);
+
+// |mean ΔL*| at or above which B is lighter or darker than A: one unit of L*, about a
+// just-noticeable difference of lightness side by side (docs/diff.md "Lighter / darker").
+inline constexpr double kLightnessThreshold = 1.0;
+
+// Whether a mask pixel (docs/diff.md "Mask") lets the pixel under it count: not when it is
+// transparent (alpha 0) or black (r = g = b = 0).
+constexpr bool mask_includes(const std::uint8_t* rgba) {
+  return rgba[3] != 0 && (rgba[0] | rgba[1] | rgba[2]) != 0;
+}
+
 struct ImageDiff {
   int width = 0;
   int height = 0;
+  // Pixels compared (those the mask includes); every figure below is over these.
   std::uint64_t pixels = 0;
+  std::uint64_t masked = 0;              // pixels the mask excluded
   double mean_shift[3] = {0, 0, 0};      // mean of B − A per channel r, g, b, in bytes
   double mean_delta_lab[3] = {0, 0, 0};  // mean of B − A in L*, a*, b*
   double delta_e_mean = 0.0;             // mean CIE ΔE2000 over all pixels
@@ -47,10 +65,25 @@ struct ImageDiff {
   double delta_e_max = 0.0;
   double warmth = 0.0;  // mean_shift[r] − mean_shift[b], bytes: > 0 is warmer
   WarmthVerdict verdict = WarmthVerdict::kNeutral;
+  // From mean_delta_lab[0]: lighter when >= kLightnessThreshold, darker when <= −threshold.
+  BrightnessVerdict brightness = BrightnessVerdict::kSame;
 };
 
-// B compared with A ("how does B differ from A"). Alpha is ignored. Images of different sizes,
-// or empty images, are an error.
-ACLIGHT_API Result<ImageDiff> diff_images(const RgbaImage& a, const RgbaImage& b);
+// B compared with A ("how does B differ from A"). Alpha is ignored. With a mask (same size),
+// only the pixels it includes (mask_includes) count. Images of different sizes, empty images,
+// or a mask that excludes every pixel are an error.
+ACLIGHT_API Result<ImageDiff> diff_images(const RgbaImage& a, const RgbaImage& b,
+                                          const RgbaImage* mask = nullptr);
+
+// The heat-map colour of one ΔE2000 value (docs/diff.md "Heat map"): grey
+// round(255·ΔE/kHeatmapMaxDeltaE) for 0 <= ΔE < kHeatmapMaxDeltaE, pure red (255, 0, 0) at or
+// above it; opaque.
+inline constexpr double kHeatmapMaxDeltaE = 10.0;
+ACLIGHT_API std::array<std::uint8_t, 4> heatmap_colour(double delta_e);
+
+// The per-pixel ΔE2000 of B against A as a heat-map image the size of A: heatmap_colour of each
+// pixel, and (0, 0, 0, 0) where the mask excludes the pixel. The same errors as diff_images.
+ACLIGHT_API Result<RgbaImage> delta_e_heatmap(const RgbaImage& a, const RgbaImage& b,
+                                              const RgbaImage* mask = nullptr);
 
 }  // namespace aclight

@@ -1,5 +1,6 @@
 // PNG reading and writing through libpng's simplified API, which converts every colour type and
 // bit depth to 8-bit sRGB RGBA and reports errors as messages instead of longjmp'ing into us.
+// 16-bit samples are read with the same encoding as 8-bit ones (docs/diff.md "Bit depth").
 #include <png.h>
 
 #include <limits>
@@ -22,6 +23,11 @@ Result<RgbaImage> finish_read(png_image& image, const std::string& name) {
     return Error{ErrorCode::kBadValue, name + ": PNG size " + std::to_string(image.width) + "x" +
                                            std::to_string(image.height) + " is out of range"};
   }
+  // libpng takes a 16-bit file without an sRGB or gAMA chunk to hold linear light and would
+  // brighten it (mid grey by about 60 bytes); PNG_IMAGE_FLAG_16BIT_sRGB makes it read such a file
+  // as sRGB encoded, like an 8-bit one: v/65535 is the encoded value, so 0x8080 gives exactly 128
+  // (docs/diff.md "Bit depth"). Files that say what they hold are converted as they say.
+  image.flags |= PNG_IMAGE_FLAG_16BIT_sRGB;
   image.format = PNG_FORMAT_RGBA;
   RgbaImage out;
   out.width = static_cast<int>(image.width);

@@ -1,4 +1,5 @@
-aclight_add_test(test_image delta_e2000_test.cpp image_diff_test.cpp)
+aclight_add_test(test_image delta_e2000_test.cpp image_diff_test.cpp png_bit_depth_test.cpp
+  diff_mask_heatmap_test.cpp)
 target_link_libraries(test_image PRIVATE PNG::PNG)
 if(TARGET aclight_cli)
   # The CLI as a user runs it (the path of the built program is compiled in).
