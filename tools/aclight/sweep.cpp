@@ -146,6 +146,7 @@ int run_sweep(const SweepArgs& args) {
     if (!year) year = region->game_time.zero_year;
     group = present_day_group(*day, days, *year, sky.day_groups.size());
   }
+  if (!group) return fail_usage("give --group N or --day D");  // CLI11 requires one already
   if (static_cast<std::size_t>(*group) >= sky.day_groups.size()) {
     return fail("day group " + args.group + " out of range (region has " +
                 std::to_string(sky.day_groups.size()) + ")");
