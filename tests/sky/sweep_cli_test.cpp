@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/cli_runner.hpp"
+#include "support/sanitizer_build.hpp"
 
 namespace aclight {
 namespace ACLIGHT_TEST_LOCAL {
@@ -210,7 +211,9 @@ TEST_F(SweepCli, BadArguments) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
-  // The largest grid allowed: a step of 1e-4 over the day, 10001 rows.
+  // The largest grid allowed: a step of 1e-4 over the day, 10001 rows. (Release build only: the
+  // sanitizer build's CLI runs at -O0, and the 101-row tables above run the same code.)
+  if (test::kSanitizerBuild) return;
   const test::CliRun r = test::run_cli("sweep builtin --group 0 --step 0.0001 --csv");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(lines(r.out).size(), 10002u);
