@@ -47,7 +47,7 @@ TEST(ShadersCli, EachFileIsTheDriversSourceUnderABanner) {
       shader_variant_for(LightingModel::preset(LightingModelKind::kLegacyMesh), UboLayout::kA),
       variant);
   // Six programs (terrain, mesh, mesh_instanced, sky, interior, object), two stages each: twelve
-  // files, each named in a "wrote" note on stderr (docs/cli.md "stdout and stderr").
+  // files, each named on stdout.
   std::string listed;
   int files = 0;
   for (ProgramKind kind : all_program_kinds()) {
@@ -65,13 +65,12 @@ TEST(ShadersCli, EachFileIsTheDriversSourceUnderABanner) {
                            0),
                 0u)
           << name;
-      listed += "wrote " + path.string() + "\n";
+      listed += path.string() + "\n";
       ++files;
     }
   }
   EXPECT_EQ(files, 12);
-  EXPECT_EQ(run.err, listed);
-  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.out, listed);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(out), {}), 12);
 }
 

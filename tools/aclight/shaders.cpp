@@ -112,7 +112,7 @@ int run_shaders(const ShadersArgs& a) {
   for (const OutFile& f : files) {
     const std::string path = (dir / f.name).string();
     if (Status st = write_file_atomic(path, f.bytes); !st) return fail(st.error());
-    std::cerr << "wrote " << path << "\n";  // a note (docs/cli.md "stdout and stderr")
+    std::cout << path << "\n";
   }
   return 0;
 }
