@@ -40,6 +40,16 @@ TEST(FileIo, ErrorsNameThePath) {
   const auto missing = read_file(dir.file("missing.bin"));
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("missing.bin"), std::string::npos);
+  // A directory opens as a stream on Linux and would "size" as a huge number (issue 15: the
+  // CLI's std::bad_alloc): refused by name instead.
+  const auto directory = read_file(dir.file(""));
+  ASSERT_FALSE(directory.ok());
+  EXPECT_EQ(directory.error().code, ErrorCode::kIo);
+  EXPECT_NE(directory.error().message.find(": is a directory, not a file"), std::string::npos)
+      << directory.error().message;
+  const auto device = read_file("/dev/null");
+  ASSERT_FALSE(device.ok());
+  EXPECT_EQ(device.error().message, "/dev/null: not a regular file");
 }
 
 // Two writers, each replacing the same file many times with its own large contents: every write
@@ -73,5 +83,5 @@ TEST(FileIo, ConcurrentWritersEachReplaceTheFileWhole) {
   EXPECT_EQ(dir.names(), std::vector<std::string>{"shared.bin"});
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight
