@@ -21,7 +21,8 @@ int fail_usage(const std::string& message) {
 
 void add_moment_options(CLI::App& app, MomentArgs& args) {
   CLI::Option_group* when = app.add_option_group("moment", "when to evaluate (exactly one)");
-  when->add_option("--time", args.time, "server time in seconds (through the calendar)");
+  when->add_option("--time", args.time,
+                   "server time in seconds, within +-1e12 (through the calendar)");
   when->add_option("--t", args.t, "day fraction t in [0, 1]");
   when->require_option(1);
   app.add_option("--group", args.group, "force day group N (default: the calendar's)");
