@@ -205,6 +205,111 @@ ACLIGHT_API aclight_status aclight_d3d_light_vertices(
     const aclight_static_light* lights, size_t light_count, const uint8_t* ambient_rgb,
     const aclight_d3d_material* material, const uint8_t* baked_rgba, float* out_rgb);
 
+/* ---- Calendar, sun angles, sky objects and the player's settings (docs/c-api.md) ---- */
+
+/* The calendar at a server time as a fresh client's first GameTime::UseTime computes it
+ * (aclight::Calendar::at, docs/sky.md "Calendar: stateless and stateful"). Offsets 0, 8, 16, 20,
+ * 24, 28, 32, 36, 40; size 48. */
+typedef struct aclight_calendar {
+  double time;              /* the game time evaluated (server seconds) */
+  double time_of_day_begin; /* server seconds at which the current day began */
+  int32_t year;             /* zero_year + whole years since the zero time */
+  int32_t day;              /* 0-based day of the year */
+  int32_t season;           /* index into the region's seasons */
+  int32_t hour;             /* index into the region's hours (times of day) */
+  int32_t is_night;         /* 1 when that hour is a night hour, else 0 */
+  int32_t day_group;        /* SkyDesc::CalcPresentDayGroup of that day; -1 without day groups */
+  float t;                  /* the day fraction, present_time_of_day */
+} aclight_calendar;
+
+ACLIGHT_API aclight_status aclight_calendar_at(const aclight_region* region, double server_seconds,
+                                               aclight_calendar* out);
+/* The strings below are written NUL-terminated into buf (capacity bytes, the region's bytes as
+ * they are). *length_out (may be NULL) receives the length without the NUL, also when buf is too
+ * small (then ACLIGHT_ERROR, buf untouched). buf may be NULL when capacity is 0: only the length
+ * is reported (ACLIGHT_OK). */
+/* GameTime::GetDateTimeString's date: "<season> <day>, <year> <year_spec>" (" " when retail's
+ * 60-character guard trips). */
+ACLIGHT_API aclight_status aclight_calendar_date_string(const aclight_region* region,
+                                                        double server_seconds, char* buf,
+                                                        size_t capacity, size_t* length_out);
+/* The name of hour `hour` (aclight_calendar.hour); an index out of range is an error. */
+ACLIGHT_API aclight_status aclight_calendar_hour_name(const aclight_region* region, int hour,
+                                                      char* buf, size_t capacity,
+                                                      size_t* length_out);
+/* The name of season `season` (aclight_calendar.season); an index out of range is an error. */
+ACLIGHT_API aclight_status aclight_calendar_season_name(const aclight_region* region, int season,
+                                                        char* buf, size_t capacity,
+                                                        size_t* length_out);
+
+/* The sun's lerped heading (compass degrees, not wrapped) and pitch (degrees above the horizon)
+ * at day fraction t of day_group (-1 as in aclight_sky_at), before SkyDesc::GetLighting turns
+ * them into the sun vector (aclight::sun_angles). Either pointer may be NULL. */
+ACLIGHT_API aclight_status aclight_sun_angles(const aclight_region* region, int day_group, float t,
+                                              double* heading_out, double* pitch_out);
+
+/* A sky object's CelestialPosition (SkyDesc::GetSky, docs/gpu.md "Sky pass"). Offsets 0, 4, 8,
+ * 12, 16, 24, 28, 32, 36; size 40. */
+typedef struct aclight_sky_object {
+  uint32_t gfx_id;       /* 0: not visible at this moment */
+  uint32_t pes_id;       /* particle emitter, 0: none */
+  float heading;         /* degrees */
+  float rotation;        /* degrees, the angle along the arc */
+  float tex_velocity[2]; /* texture scroll x, y */
+  float transparent;     /* percent; -1: not specified */
+  float luminosity;      /* percent; -1: not specified */
+  float max_bright;      /* percent; -1: not specified */
+  uint32_t properties;
+} aclight_sky_object;
+
+/* The sky objects of day_group (-1 as in aclight_sky_at) at day fraction t, one per object of the
+ * group in its order. *count_out (may be NULL) receives their number, also when capacity is too
+ * small (then ACLIGHT_ERROR, out untouched); out may be NULL when capacity is 0 (ACLIGHT_OK). */
+ACLIGHT_API aclight_status aclight_sky_objects(const aclight_region* region, int day_group, float t,
+                                               aclight_sky_object* out, size_t capacity,
+                                               size_t* count_out);
+
+/* The ambient objects are lit with (SmartBox::SetWorldAmbientLight's arguments): outdoors the
+ * intensity L + 0.2*|S| with the ambient colour (LScape::set_landscape_lighting), in an enclosed
+ * cell 0.2 with white (CellManager::ChangePosition). aclight_world_ambient turns it into the
+ * D3DRS_AMBIENT bytes. Offsets 0, 4; size 8. */
+typedef struct aclight_object_ambient {
+  float intensity;
+  uint8_t color[3];
+} aclight_object_ambient;
+
+/* The player's and the server's settings, each in the state SkyClock settles in (docs/sky.md
+ * "snapshot_at"). A zeroed struct is retail's default. */
+typedef struct aclight_sky_settings {
+  int environs;        /* CPlayerSystem::Handle_Admin__Environs option, fully blended: 1-6, 9999;
+                          0 none (101-124, sounds only, and unknown options are errors) */
+  int always_daylight; /* != 0: LScape::SetDay, lighting from t = 0.5 (fog keeps the real t) */
+  int enclosed_cell;   /* != 0: the viewer in an enclosed cell (object ambient 0.2 white) */
+} aclight_sky_settings;
+
+/* aclight_sky_at under `settings` (NULL: none, the same as aclight_sky_at). object_out (may be
+ * NULL) receives the object ambient. */
+ACLIGHT_API aclight_status aclight_sky_at_settings(const aclight_region* region, int day_group,
+                                                   float t, const aclight_sky_settings* settings,
+                                                   aclight_lighting* out,
+                                                   aclight_object_ambient* object_out);
+
+/* The clock's GameTime state after the last advance (aclight::SkyClock::calendar_time). */
+ACLIGHT_API aclight_status aclight_clock_calendar(const aclight_clock* clock,
+                                                  aclight_calendar* out);
+/* The sky objects of the clock's last frame (GameSky::UseTime runs every frame), as
+ * aclight_sky_objects reports them. */
+ACLIGHT_API aclight_status aclight_clock_sky_objects(const aclight_clock* clock,
+                                                     aclight_sky_object* out, size_t capacity,
+                                                     size_t* count_out);
+/* CellManager::ChangePosition: enclosed != 0 sets the object ambient to 0.2 white at once,
+ * enclosed == 0 (outdoors, or a cell seen outside) back to the landscape's; the next relight
+ * sets the landscape's again, as retail does (docs/sky.md "SkyClock"). */
+ACLIGHT_API aclight_status aclight_clock_set_enclosed_cell(aclight_clock* clock, int enclosed);
+/* The clock's object ambient now. */
+ACLIGHT_API aclight_status aclight_clock_object_ambient(const aclight_clock* clock,
+                                                        aclight_object_ambient* out);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

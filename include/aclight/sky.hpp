@@ -172,6 +172,26 @@ struct Moment {
 ACLIGHT_API Result<AtmosphereSnapshot> snapshot_at(const Region& region, const Moment& moment,
                                                    const SkyOptions& options = {});
 
+// The player's and the server's states a stateless snapshot can be taken under (docs/sky.md
+// "snapshot_at"), each as SkyClock reaches it once settled:
+//  - environs: CPlayerSystem::Handle_Admin__Environs option (0: none), fully blended (T >= 1,
+//    25 steps after the server sent it, LScape::UseTime): ambient level and colour verbatim, the
+//    fog the override's where the keyframes define fog, and also where they do not when an earlier
+//    bracket of the group defines it (the last fog set was the override's).
+//  - always_daylight: LScape::SetDay, lighting from GetLighting(0.5) of the group with the 0.2
+//    minimum (replacing the override's ambient), t = 0.5; fog and sky objects keep the real t.
+//  - enclosed_cell: CellManager::ChangePosition into an enclosed cell: object ambient 0.2f white.
+struct SnapshotSettings {
+  int environs = 0;
+  bool always_daylight = false;
+  bool enclosed_cell = false;
+};
+// snapshot_at, then the settings. Errors: those of snapshot_at; an environs option that changes no
+// lighting (101–124 are sound-only) or is unknown (kBadValue, naming the option).
+ACLIGHT_API Result<AtmosphereSnapshot> snapshot_at(const Region& region, const Moment& moment,
+                                                   const SnapshotSettings& settings,
+                                                   const SkyOptions& options = {});
+
 // Fills the snapshot's lighting fields from a LightingState (pre-multiplied colours, |S|, object
 // ambient outdoors).
 ACLIGHT_API void set_snapshot_lighting(AtmosphereSnapshot& snapshot, float ambient_level_raw,

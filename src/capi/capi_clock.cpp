@@ -17,6 +17,7 @@ aclight_status aclight_clock_create(const aclight_region* region, aclight_clock*
     if (auto st = clock->clock.set_region(region->region); !st) {
       return fail("aclight_clock_create", st.error());
     }
+    clock->region = region->region;
     *out = clock.release();
     return ACLIGHT_OK;
   });

@@ -18,6 +18,7 @@ struct aclight_region {
 
 struct aclight_clock {
   aclight::SkyClock clock;
+  aclight::Region region;  // the clock's copy, for aclight_clock_calendar's names and day group
 };
 
 namespace aclight::capi {

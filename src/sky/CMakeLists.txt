@@ -8,5 +8,6 @@ target_sources(aclight PRIVATE
   fog_factor.cpp
   sky_objects.cpp
   snapshot.cpp
+  snapshot_settings.cpp
   environs.cpp
   sky_clock.cpp)

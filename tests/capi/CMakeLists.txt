@@ -1,12 +1,12 @@
 # The C API from a program written in C (built as C11, no C++ in it).
-add_executable(test_capi_c capi_test.c)
-set_source_files_properties(capi_test.c PROPERTIES LANGUAGE C)
+add_executable(test_capi_c capi_test.c capi_sky_state_test.c)
+set_source_files_properties(capi_test.c capi_sky_state_test.c PROPERTIES LANGUAGE C)
 target_compile_options(test_capi_c PRIVATE -Wall -Wextra -Wpedantic -Werror=implicit-function-declaration)
 target_link_libraries(test_capi_c PRIVATE aclight)
 set_target_properties(test_capi_c PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME capi_c COMMAND test_capi_c ${CMAKE_CURRENT_BINARY_DIR})
 # The same program against libaclight.so (what P/Invoke and ctypes load).
-add_executable(test_capi_c_shared capi_test.c)
+add_executable(test_capi_c_shared capi_test.c capi_sky_state_test.c)
 target_compile_options(test_capi_c_shared PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(test_capi_c_shared PRIVATE aclight_shared)
 add_test(NAME capi_c_shared COMMAND test_capi_c_shared ${CMAKE_CURRENT_BINARY_DIR})

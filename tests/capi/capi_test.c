@@ -11,6 +11,8 @@
 
 static int g_failures = 0;
 
+int capi_sky_state_tests(void); /* capi_sky_state_test.c */
+
 #define CHECK(cond)                                                            \
   do {                                                                         \
     if (!(cond)) {                                                             \
@@ -258,6 +260,7 @@ int main(int argc, char** argv) {
   test_sky_and_light();
   test_clock();
   test_ubo();
+  g_failures += capi_sky_state_tests();
   if (g_failures != 0) {
     fprintf(stderr, "%d check(s) failed\n", g_failures);
     return 1;

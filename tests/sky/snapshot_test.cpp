@@ -118,5 +118,108 @@ TEST(SkyStateProvider, Errors) {
   EXPECT_FALSE(snapshot_at(bad_cal, m).ok());
 }
 
-}  // namespace
+// snapshot_at with SnapshotSettings (docs/sky.md "snapshot_at"): the settled states of SkyClock.
+TEST(SkyStateProvider, AlwaysDaylightIsTheNoonLightingWithTheRealFog) {
+  // LScape::set_landscape_lighting under m_fAlwaysDaylight: GetLighting(0.5) of Sunny, which is
+  // the noon of SunnyNoonByDayFraction; fog and sky objects keep t = 0.1.
+  Moment m;
+  m.t = 0.1f;
+  m.group = 0;
+  SnapshotSettings settings;
+  settings.always_daylight = true;
+  const auto r = snapshot_at(region_with({sunny_group()}), m, settings);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->t, 0.5f);
+  EXPECT_EQ(bits(r->amb_bright), 0x3EB33333u);
+  EXPECT_EQ(r->amb_color_raw, (Color8{230, 230, 255, 255}));
+  EXPECT_EQ(bits(r->sun.x), 0x3E9756F1u);
+  EXPECT_EQ(bits(r->sun.y), 0x23A6EFEFu);
+  EXPECT_EQ(bits(r->sun.z), 0x3F355D71u);
+  EXPECT_EQ(r->dir_color_raw, (Color8{250, 215, 151, 255}));
+  EXPECT_EQ(bits(r->object_ambient_intensity), 0x3F00E74Eu);
+  // Fog at t = 0.1, between the keys at 0.02 and 0.16: ratio 0.08/0.14, blue trunc(5·r + 35) = 37.
+  EXPECT_TRUE(r->fog.enabled);
+  EXPECT_EQ(r->fog.min, 0.0f);
+  EXPECT_EQ(r->fog.max, 400.0f);
+  EXPECT_EQ(r->fog.color, (Color8{23, 23, 37, 255}));
+  // At 0.1 the sun (window 0.16-0.94) is hidden and the amber moon (0.04-0.21) shown.
+  ASSERT_EQ(r->sky_objects.size(), 7u);
+  EXPECT_EQ(r->sky_objects[0].gfx_id, 0u);
+  EXPECT_EQ(r->sky_objects[1].gfx_id, 0x01001F67u);
+}
+
+TEST(SkyStateProvider, EnvironsSettledIsTheOverrideVerbatim) {
+  // Option 1 (CPlayerSystem::Handle_Admin__Environs): level 0.4, ambient 0x64960000, fog
+  // 0x64960000 over 0..50; at T >= 1 used verbatim, alpha byte 0x64 kept; the sun stays.
+  Moment m;
+  m.t = 0.5f;
+  m.group = 0;
+  SnapshotSettings settings;
+  settings.environs = 1;
+  const auto r = snapshot_at(region_with({sunny_group()}), m, settings);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(bits(r->amb_bright), 0x3ECCCCCDu);         // 0.4f
+  EXPECT_EQ(bits(r->ambient_level_raw), 0x3EB33333u);  // the keyframes' 0.35
+  EXPECT_EQ(r->amb_color_raw, (Color8{150, 0, 0, 100}));
+  EXPECT_EQ(bits(r->sun.z), 0x3F355D71u);
+  EXPECT_EQ(r->dir_color_raw, (Color8{250, 215, 151, 255}));
+  // float(sqrt(z² + y² + x²)·0.2 + 0.4f), python3 from the sun bits above.
+  EXPECT_EQ(bits(r->object_ambient_intensity), 0x3F0DB41Bu);
+  EXPECT_EQ(r->fog, (FogState{true, 0.0f, 50.0f, Color8{150, 0, 0, 100}}));
+
+  // With always-daylight too the lighting is the noon's again; the fog stays the override's.
+  settings.always_daylight = true;
+  const auto both = snapshot_at(region_with({sunny_group()}), m, settings);
+  ASSERT_TRUE(both.ok());
+  EXPECT_EQ(bits(both->amb_bright), 0x3EB33333u);
+  EXPECT_EQ(both->amb_color_raw, (Color8{230, 230, 255, 255}));
+  EXPECT_EQ(both->fog, (FogState{true, 0.0f, 50.0f, Color8{150, 0, 0, 100}}));
+}
+
+TEST(SkyStateProvider, EnvironsWithoutKeyframeFogKeepsTheDefaults) {
+  // No bracket defines fog: GetWorldFog never succeeds, the override never reaches the device's
+  // fog, which keeps its cached defaults; the level (0.4 of option 3) is the override's.
+  DayGroup g;
+  g.sky_times = {
+      test::key(0.0f, 0.5f, test::rgb(1, 2, 3), 0.05f, test::rgb(4, 5, 6), 0, 0, 0, 0, 0)};
+  g.sky_times[0].world_fog = 0;
+  Moment m;
+  m.t = 0.3f;
+  SnapshotSettings settings;
+  settings.environs = 3;
+  const auto r = snapshot_at(region_with({g}), m, settings);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->amb_bright, 0.4f);
+  EXPECT_EQ(r->amb_color_raw, (Color8{100, 100, 100, 100}));
+  EXPECT_EQ(r->fog, (FogState{false, 0.0f, 1000.0f, Color8{255, 255, 255, 255}}));
+}
+
+TEST(SkyStateProvider, EnclosedCellAmbientAndEnvironsErrors) {
+  // CellManager::ChangePosition into an enclosed cell: SetWorldAmbientLight(0.2f, 0xFFFFFFFF).
+  Moment m;
+  m.t = 0.5f;
+  m.group = 0;
+  SnapshotSettings settings;
+  settings.enclosed_cell = true;
+  const auto r = snapshot_at(region_with({sunny_group()}), m, settings);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(bits(r->object_ambient_intensity), 0x3E4CCCCDu);  // 0.2f
+  EXPECT_EQ(r->object_ambient_color, (Color8{255, 255, 255, 255}));
+  EXPECT_EQ(bits(r->amb_bright), 0x3EB33333u);  // the landscape's lighting is unchanged
+
+  settings = SnapshotSettings{};
+  settings.environs = 101;  // a sound
+  const auto sound = snapshot_at(region_with({sunny_group()}), m, settings);
+  ASSERT_FALSE(sound.ok());
+  EXPECT_EQ(sound.error().code, ErrorCode::kBadValue);
+  EXPECT_NE(sound.error().message.find("environs option 101 changes sounds only"),
+            std::string::npos)
+      << sound.error().message;
+  settings.environs = 7;
+  const auto unknown = snapshot_at(region_with({sunny_group()}), m, settings);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("environs option 7 is not an option"), std::string::npos);
+}
+
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

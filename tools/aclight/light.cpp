@@ -1,5 +1,6 @@
-// `aclight light REGION (--time S | --t F) [--group N] --normal X,Y,Z --model M [--json]`: one
-// vertex's colour under the snapshot at that moment, with a LightingModel preset (lighting.hpp).
+// `aclight light REGION (--time S | --t F) [--group N] --normal X,Y,Z --model M [settings]
+// [model parameters] [--json]`: one vertex's colour under the snapshot at that moment, with a
+// LightingModel preset (lighting.hpp) and its parameters (docs/sky.md "Command line").
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "command.hpp"
 #include "moment.hpp"
 #include "sky_json.hpp"
+#include "sky_settings.hpp"
 
 namespace aclight::cli {
 inline namespace ACLIGHT_FILE_LOCAL {
@@ -19,6 +21,8 @@ struct LightArgs {
   MomentArgs moment;
   std::string normal;
   std::string model;
+  SettingsArgs settings;
+  ModelParamArgs params;
   bool json = false;
 };
 
@@ -43,16 +47,21 @@ int run_light(const LightArgs& args) {
   const std::optional<Vec3> normal = parse_vec3(args.normal);
   if (!normal)
     return fail_usage("--normal: '" + args.normal + "' is not X,Y,Z (three finite numbers)");
-  const std::optional<LightingModel> model = LightingModel::from_name(args.model);
-  if (!model) {
+  const std::optional<LightingModel> preset = LightingModel::from_name(args.model);
+  if (!preset) {
     std::string names;
     for (std::string_view n : lighting_model_names())
       names += (names.empty() ? "" : ", ") + std::string(n);
     return fail_usage("--model: unknown model '" + args.model + "' (one of: " + names + ")");
   }
+  Result<SnapshotSettings> settings = to_settings(args.settings);
+  if (!settings) return fail_usage(settings.error());
+  Result<std::vector<LightingModel>> models = apply_model_params({*preset}, args.params, *settings);
+  if (!models) return fail_usage(models.error());
+  const LightingModel* model = &models->front();
   Result<Region> region = load_region_arg(args.region);
   if (!region) return fail(region.error());
-  Result<AtmosphereSnapshot> snap = snapshot_at(*region, *moment);
+  Result<AtmosphereSnapshot> snap = snapshot_at(*region, *moment, *settings);
   if (!snap) return fail(snap.error());
   const FrameLighting frame = make_frame_lighting(snap->lighting(), *model);
   const Rgb rgb = light_vertex(frame, *normal);
@@ -63,15 +72,27 @@ int run_light(const LightArgs& args) {
     j["normal"] = json_vec3(*normal);
     j["t"] = json_float(snap->t);
     j["day_group"] = snap->day_group;
+    j["day_group_name"] = snap->day_group_name;
+    j["settings"] = settings_json(*settings);
+    j["ndotl_floor"] = json_float(model->ndotl_floor);
+    j["sun_ambient_scale"] = json_float(model->sun_ambient_scale);
+    j["red_only_ambient"] = model->red_only_ambient;
+    j["baked_ambient"] =
+        model->baked_cell_ambient
+            ? nlohmann::ordered_json::array({json_float(model->baked_cell_ambient->r),
+                                             json_float(model->baked_cell_ambient->g),
+                                             json_float(model->baked_cell_ambient->b)})
+            : nlohmann::ordered_json(nullptr);
     j["rgb"] = {json_float(rgb.r), json_float(rgb.g), json_float(rgb.b)};
     j["rgb8"] = {rgb8.r, rgb8.g, rgb8.b};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << model->name() << " at t " << json_float(snap->t).dump() << " (group "
-            << snap->day_group << "): rgb (" << json_float(rgb.r).dump() << ", "
-            << json_float(rgb.g).dump() << ", " << json_float(rgb.b).dump() << "), rgb8 ("
-            << int{rgb8.r} << ", " << int{rgb8.g} << ", " << int{rgb8.b} << ")\n";
+  std::cout << model->name() << " at t " << json_float(snap->t).dump() << " (day group "
+            << snap->day_group << " \"" << snap->day_group_name << "\"): rgb ("
+            << json_float(rgb.r).dump() << ", " << json_float(rgb.g).dump() << ", "
+            << json_float(rgb.b).dump() << "), rgb8 (" << int{rgb8.r} << ", " << int{rgb8.g} << ", "
+            << int{rgb8.b} << ")\n";
   return 0;
 }
 
@@ -86,6 +107,8 @@ CommandRegistrar reg{
                      "lighting model: retail-terrain, retail-object, seed, "
                      "legacy-terrain, legacy-mesh, legacy-sky")
           ->required();
+      add_settings_options(app, args->settings);
+      add_model_param_options(app, args->params);
       app.add_flag("--json", args->json, "print one JSON object");
       return [args] { return run_light(*args); };
     }};

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "aclight/json.hpp"
 #include "aclight/load_region.hpp"
 #include "command.hpp"
 #include "moment.hpp"
@@ -38,10 +39,13 @@ int run(const RenderArgs& a) {
   FrameSession session;
   FrameParams params = a;
   params.region_arg = a.region;
-  auto image = render_frame(*region, params, session);
+  AtmosphereSnapshot used;
+  auto image = render_frame(*region, params, session, &used);
   if (!image) return fail(image.error());
   if (Status st = write_png_rgba(a.output, *image); !st) return fail(st.error());
   std::printf("wrote %s (%dx%d)\n", a.output.c_str(), image->width, image->height);
+  std::printf("lit at t %s, day group %d \"%s\"\n", format_float_shortest(used.t).c_str(),
+              used.day_group, used.day_group_name.c_str());
   return 0;
 }
 
@@ -62,6 +66,8 @@ CommandRegistrar reg{
       app.add_option("--fog", a->fog, "on, or off (the player's \"Disable distance fog\" option)")
           ->capture_default_str();
       add_scene_options(app, a->scene);
+      add_settings_options(app, a->settings);
+      add_model_param_options(app, a->params);
       app.add_option("-o,--output", a->output, "output PNG")->required();
       add_cell_render_options(app, a->cell);
       return [a] { return run(*a); };

@@ -245,14 +245,15 @@ Result<std::unique_ptr<RetailScene>> make_retail_scene(GlContext& context, const
 }
 
 Status prepare_scene_frame(RetailScene* scene, SkyMode sky, const AtmosphereSnapshot& snapshot,
-                           const TerrainScene& terrain, TerrainRenderSettings& settings,
-                           double now) {
+                           const TerrainScene& terrain, TerrainRenderSettings& settings, double now,
+                           bool override_enabled) {
   settings.sky = sky;
   settings.scene = nullptr;
   if (scene == nullptr) return {};
   if (sky == SkyMode::kRetail) {
     SkyPassContext context;
     context.fog_user_disabled = !settings.fog;
+    context.override_enabled = override_enabled;
     ACLIGHT_TRY(scene->update_sky(snapshot, terrain, settings.camera.eye, context, now));
   } else {
     scene->clear_sky();

@@ -70,10 +70,11 @@ Result<std::unique_ptr<RetailScene>> make_retail_scene(GlContext& context, const
                                                        SkyMode sky, const TerrainArgs& terrain,
                                                        const TerrainScene& scene);
 // One frame of the scene: the sky lists for `snapshot` and the camera's eye (SkyMode::kRetail),
-// and the settings' scene pointer.
+// and the settings' scene pointer. `override_enabled`: an environs override is active (the sky
+// pass hides the objects flagged so, docs/gpu.md "Sky pass").
 Status prepare_scene_frame(RetailScene* scene, SkyMode sky, const AtmosphereSnapshot& snapshot,
-                           const TerrainScene& terrain, TerrainRenderSettings& settings,
-                           double now);
+                           const TerrainScene& terrain, TerrainRenderSettings& settings, double now,
+                           bool override_enabled = false);
 
 // --albedo retail|palette|white and --resampled-lod (docs/terrain-texture.md "Drawing"); the
 // terrain textures come from SceneArgs' --portal, and retail is the default when it is given.

@@ -45,15 +45,30 @@ std::string cache_key(const TerrainArgs& t, std::optional<std::pair<int, int>> v
 
 }  // namespace ACLIGHT_FILE_LOCAL
 
-Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, FrameSession& session) {
+Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, FrameSession& session,
+                               AtmosphereSnapshot* used) {
   ACLIGHT_TRY_ASSIGN(Moment moment, to_moment(a.moment));
-  ACLIGHT_TRY_ASSIGN(AtmosphereSnapshot snapshot, snapshot_at(region, moment));
+  ACLIGHT_TRY_ASSIGN(SnapshotSettings snapshot_settings, to_settings(a.settings));
   ACLIGHT_TRY_ASSIGN(LightingModel model, model_by_name(a.model));
   std::optional<LightingModel> second;
   if (!a.compare.empty()) {
     ACLIGHT_TRY_ASSIGN(LightingModel m, model_by_name(a.compare));
     second = m;
   }
+  // The model parameters and the enclosed cell (sky_settings.hpp); objects and the sky pass read
+  // the red-only switch and the cell's ambient too.
+  {
+    ACLIGHT_TRY_ASSIGN(SkyMode sky_for_objects, sky_mode(a.scene));
+    std::vector<LightingModel> models{model};
+    if (second) models.push_back(*second);
+    ACLIGHT_TRY_ASSIGN(models,
+                       apply_model_params(std::move(models), a.params, snapshot_settings,
+                                          a.scene.objects || sky_for_objects == SkyMode::kRetail));
+    model = models[0];
+    if (second) second = models[1];
+  }
+  ACLIGHT_TRY_ASSIGN(AtmosphereSnapshot snapshot, snapshot_at(region, moment, snapshot_settings));
+  if (used != nullptr) *used = snapshot;
   if (a.view != "top" && a.view != "perspective")
     return bad("--view: top or perspective, got \"" + a.view + "\"");
   if (a.fog != "on" && a.fog != "off") return bad("--fog: on or off, got \"" + a.fog + "\"");
@@ -127,7 +142,9 @@ Result<RgbaImage> render_frame(const Region& region, const FrameParams& a, Frame
   // The sky pass and static objects (render_common.hpp), loaded for each frame.
   ACLIGHT_TRY_ASSIGN(std::unique_ptr<RetailScene> retail,
                      make_retail_scene(*session.context_, a.scene, sky, a.terrain, scene));
-  ACLIGHT_TRY(prepare_scene_frame(retail.get(), sky, snapshot, scene, settings, snapshot.time));
+  if (retail) retail->draw_list().red_only_ambient = model.red_only_ambient;
+  ACLIGHT_TRY(prepare_scene_frame(retail.get(), sky, snapshot, scene, settings, snapshot.time,
+                                  snapshot_settings.environs != 0));
   ACLIGHT_TRY(renderer.draw(snapshot, settings));
   RgbaImage image = renderer.read_image();
   if (second) {

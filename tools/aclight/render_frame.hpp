@@ -14,6 +14,7 @@
 #include "aclight/result.hpp"
 #include "moment.hpp"
 #include "render_common.hpp"
+#include "sky_settings.hpp"
 
 namespace aclight::cli {
 
@@ -30,6 +31,8 @@ struct FrameParams {
   std::string fog = "on";
   SceneArgs scene;         // --portal, --sky, --objects: the sky pass and static objects
   std::string region_arg;  // REGION as typed: a portal dat there also gives terrain textures
+  SettingsArgs settings;   // --environs, --always-daylight, --enclosed-cell
+  ModelParamArgs params;  // --ndotl-floor, --sun-ambient-scale, --red-only-ambient, --baked-ambient
 };
 
 // One GL context, created on first use on the calling thread and kept for every later frame
@@ -46,7 +49,8 @@ class FrameSession {
   struct Probe;
 
  private:
-  friend Result<RgbaImage> render_frame(const Region&, const FrameParams&, FrameSession&);
+  friend Result<RgbaImage> render_frame(const Region&, const FrameParams&, FrameSession&,
+                                        AtmosphereSnapshot*);
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Cache> cache_;
   std::unique_ptr<Probe> probe_;
@@ -54,9 +58,10 @@ class FrameSession {
 
 // The image `render` writes: the frame lit at the moment, or with `compare` the two frames side by
 // side under their model names and a title. Errors: a bad parameter (kParse/kBadValue, naming
-// the option), a terrain that cannot load, a GL failure (kGl).
+// the option), a terrain that cannot load, a GL failure (kGl). `used` (may be null) receives the
+// snapshot the frame was lit with (its day group, t).
 Result<RgbaImage> render_frame(const Region& region, const FrameParams& params,
-                               FrameSession& session);
+                               FrameSession& session, AtmosphereSnapshot* used = nullptr);
 
 }  // namespace aclight::cli
 

@@ -24,10 +24,10 @@ nlohmann::ordered_json json_vec3(Vec3 v) {
   return nlohmann::ordered_json::array({json_float(v.x), json_float(v.y), json_float(v.z)});
 }
 
-nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s) {
+nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s, bool server_time) {
   nlohmann::ordered_json j;
   j["t"] = json_float(s.t);
-  j["time"] = s.time;
+  if (server_time) j["time"] = s.time;
   j["year"] = s.year;
   j["day"] = s.day;
   j["day_group"] = s.day_group;
@@ -41,6 +41,7 @@ nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s) {
   j["sun_color"] = json_rgb(s.dir_color_raw);
   j["sun_color_premultiplied"] = json_vec3(s.sun_color);
   j["object_ambient_intensity"] = json_float(s.object_ambient_intensity);
+  j["object_ambient_color"] = json_rgb(s.object_ambient_color);
   j["fog"] = {{"enabled", s.fog.enabled},
               {"min", json_float(s.fog.min)},
               {"max", json_float(s.fog.max)},
