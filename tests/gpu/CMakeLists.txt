@@ -3,7 +3,7 @@ if(TARGET aclight_gl)
   # GL tests: real OpenGL on llvmpipe through EGL (they skip only when no EGL device exists).
   add_executable(test_gl gl_program_test.cpp gl_parity_test.cpp gl_render_test.cpp gl_cli_test.cpp
     gl_fog_test.cpp gl_lod_test.cpp gl_sky_pass_test.cpp gl_objects_test.cpp gl_scene_cli_test.cpp
-    scene_test_assets.cpp gl_terrain_texture_test.cpp)
+    scene_test_assets.cpp gl_terrain_texture_test.cpp gl_settings_cli_test.cpp)
   target_link_libraries(test_gl PRIVATE aclight_gl aclight GTest::gtest GTest::gtest_main)
   aclight_test_program(test_gl)
   target_compile_definitions(test_gl PRIVATE ACLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
