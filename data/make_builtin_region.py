@@ -1,18 +1,19 @@
 #!/usr/bin/env python3
 """Writes data/builtin_region.json, the embedded `builtin` region (docs/sky.md "The builtin region").
 
-Measured data (ac-formats.md and the end-of-retail values of issue 11):
-  - the Dereth calendar of §3.3;
-  - Dereth's 20 day groups in its order and with its names (§8.1): Sunny x3, Rainy, Sunny x3,
+Measured data (Dereth's published region values, listed in docs/sky.md "The builtin region", and the
+end-of-retail values of issue 11):
+  - the Dereth calendar (GameTime::UnPack, docs/dat.md "Records");
+  - Dereth's 20 day groups in its order and with its names: Sunny x3, Rainy, Sunny x3,
     Rainy, Clear, Rainy, Clear, Clear, Cloudy x3, Rainy x5, chance_of_occur 5.0 each, with
     Dereth's keyframe counts (Sunny, Clear, Cloudy 11; Rainy 13, the last two Rainy 11);
   - tick_size 0.8 and light_tick_size 15 (the end-of-retail values);
-  - group 0 "Sunny": the 11 keyframes of §8.2 with the headings/pitches derived in §8.3
-    (night pitch taken as 0.9 degrees), and the sky objects of §8.4;
+  - group 0 "Sunny": its 11 keyframes with headings/pitches derived from the published sun
+    vectors (night pitch taken as 0.9 degrees), and its sky objects;
   - group 8 "Clear", keyframe 4: begins at 0.27 with world fog 150..2400, colour 0xFFC3C8DC.
 Choices where the published data is silent (documented in docs/sky.md):
   - world_fog = 1 and alpha 0xFF on every colour; no SkyObjectReplace lists in "Sunny";
-  - the land_height_table is the SAMPLE 2*i (the real table is unpublished, ac-formats §9 item 1).
+  - the land_height_table is the SAMPLE 2*i (the real table is unpublished).
 SAMPLE data designed for aclight (not from any dat): every other keyframe value of every group
 other than 0 (groups 1, 2, 4, 5, 6 repeat group 0's keys; the Clear, Cloudy and Rainy groups
 carry sample skies). Each group says what in it is sample in its "aclight_sample" field, which
@@ -48,9 +49,9 @@ def rep(index, transparent=-1.0, luminosity=0.0, max_bright=0.0, gfx=0, rotate=0
             "transparent": transparent, "luminosity": luminosity, "max_bright": max_bright}
 
 
-NIGHT_PITCH = 0.9  # ac-formats §8.3: (90|270, 0.90 ± 0.005); unconfirmed from the dat
+NIGHT_PITCH = 0.9  # derived from the published night sun vector: (90|270, 0.90 ± 0.005); unconfirmed from the dat
 
-# ac-formats §8.2, in file order. (begin, dir_bright, dir RGB, amb_bright, amb RGB, fog RGB,
+# Dereth's Sunny keyframes (docs/sky.md "The builtin region"), in file order. (begin, dir_bright, dir RGB, amb_bright, amb RGB, fog RGB,
 # min fog, max fog, heading, pitch)
 SUNNY = [
     (0.0, 0.25, (220, 220, 220), 0.40, (200, 100, 255), (23, 23, 40), 0.0, 400.0, 90.0, NIGHT_PITCH),
@@ -66,7 +67,7 @@ SUNNY = [
     (0.999, 0.25, (220, 220, 220), 0.40, (200, 100, 255), (23, 23, 35), 0.0, 400.0, 270.0, NIGHT_PITCH),
 ]
 
-# ac-formats §8.4 (Dereth's labels: 0x01001348 is the sun). Index order is our choice.
+# Dereth's sky objects (docs/sky.md "The builtin region"; 0x01001348 is the sun). Index order is our choice.
 SKY_OBJECTS = [
     obj(0x01001348, 0.16, 0.94, -23.0, 203.0),   # 0 sun (day body, t 0.16..0.94)
     obj(0x01001F67, 0.04, 0.21, -20.0, 190.0),   # 1 amber moon
@@ -176,14 +177,14 @@ def labelled(group, note):
 
 
 def dereth_day_groups():
-    # ac-formats §8.1: Dereth's order, names and keyframe counts.
+    # Dereth's order, names and keyframe counts (docs/sky.md "The builtin region").
     order = ["Sunny"] * 3 + ["Rainy"] + ["Sunny"] * 3 + ["Rainy", "Clear", "Rainy", "Clear",
              "Clear"] + ["Cloudy"] * 3 + ["Rainy"] * 5
     make = {"Sunny": sunny, "Clear": clear, "Cloudy": cloudy, "Rainy": rainy}
     groups = []
     for i, name in enumerate(order):
         if i == 0:
-            groups.append(labelled(sunny(), "REAL: Dereth's group 0 (ac-formats 8.2-8.4); "
+            groups.append(labelled(sunny(), "REAL: Dereth's group 0 (keyframes and sky objects, docs/sky.md); "
                                    "world_fog flags, alpha bytes and the night pitch chosen"))
         elif name == "Rainy" and i >= 18:
             groups.append(labelled(rainy(keys=11), SAMPLE_NOTE[name]))
@@ -200,7 +201,7 @@ SEASONS = ["Morningthaw", "Solclaim", "Seedsow", "Leafdawning", "Verdantine", "T
            "HarvestGain", "Leafcull", "Frostfell", "Snowreap", "Coldeve", "Wintersebb"]
 
 # SAMPLE terrain texturing (docs/terrain-texture.md "The builtin region's terrain"): Dereth's
-# TexMerge shape (retail-terrain-texture 1.8: 4 corner maps of tcode 8, 1 side map of tcode 9, road
+# TexMerge shape (docs/terrain-texture.md: 4 corner maps of tcode 8, 1 side map of tcode 9, road
 # maps of rcode 9, 10, 8, 33 descriptors for types 0..32 with tiling 2) at a quarter of the size:
 # base_tex_size 256 over 128 x 128 colour textures and 128 x 128 alpha maps, so a full-detail cell
 # uses the same replicate walk (up = 2) as Dereth's 1024 over 512. The ids are aclight's own
@@ -246,10 +247,10 @@ def terrain():
 
 region = {
     "aclight_sample": (
-        "aclight's embedded default region. Calendar: Dereth (ac-formats 3.3). Day groups: Dereth's 20 "
-        "in its order, names and keyframe counts (ac-formats 8.1), chance 5.0 each; tick 0.8 s, light "
-        "tick 15 s. Day group 0 'Sunny': Dereth's measured keyframes (ac-formats 8.2, derived "
-        "heading/pitch, night pitch 0.9) and sky objects (8.4); world_fog flags and alpha bytes chosen. "
+        "aclight's embedded default region. Calendar: Dereth's. Day groups: Dereth's 20 "
+        "in its order, names and keyframe counts, chance 5.0 each; tick 0.8 s, light "
+        "tick 15 s. Day group 0 'Sunny': Dereth's measured keyframes (derived "
+        "heading/pitch, night pitch 0.9) and sky objects; world_fog flags and alpha bytes chosen. "
         "Group 8 'Clear' keyframe 4: begin 0.27, fog 150..2400, 0xFFC3C8DC. Every other keyframe "
         "value (each group's 'aclight_sample' says which), the land_height_table (2*i) and the "
         "terrain texturing (ids 0x05F0xxxx) are SAMPLE data designed for aclight, not from any dat. Generated by data/make_builtin_region.py; see "

@@ -15,6 +15,7 @@ add_test(NAME package_consumer
     -DC_COMPILER=${CMAKE_C_COMPILER}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DPKG_CONFIG=${ACLIGHT_PKG_CONFIG}
+    -DDOCS_DIR=${PROJECT_SOURCE_DIR}/docs
     -DEXPECT_GL=$<TARGET_EXISTS:aclight_gl>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE

@@ -73,6 +73,31 @@ run(${C_COMPILER} ${san_link_list} ${WORK_DIR}/pc/consumer.o ${static_libs} -o $
 run(${WORK_DIR}/pc/consumer_static)
 message(STATUS "pkg-config static: ${RUN_OUTPUT}")
 
+# 3b. The C link lines of docs/c-api.md "Linking", which must be docs/install.md's, run as written:
+# the consumer for app.c, this build's compiler for cc, its pkg-config, the prefix for /opt/aclight.
+file(READ ${DOCS_DIR}/c-api.md capi_doc)
+file(READ ${DOCS_DIR}/install.md install_doc)
+string(REGEX MATCHALL "\ncc app\\.c [^\n]*" capi_lines "${capi_doc}")
+string(REGEX MATCHALL "\ncc app\\.c [^\n]*" install_lines "${install_doc}")
+list(LENGTH capi_lines n_lines)
+if(NOT n_lines EQUAL 2 OR NOT capi_lines STREQUAL install_lines)
+  message(FATAL_ERROR "docs/c-api.md and docs/install.md must give the same two `cc app.c` lines "
+                      "(shared, static); c-api.md:${capi_lines}\ninstall.md:${install_lines}")
+endif()
+set(i 0)
+foreach(line IN LISTS capi_lines)
+  string(STRIP "${line}" line)
+  math(EXPR i "${i} + 1")
+  set(exe ${WORK_DIR}/pc/doc_line_${i})
+  string(REGEX REPLACE "^cc app\\.c" "\"${C_COMPILER}\" \"${CONSUMER_DIR}/consumer.c\" -o \"${exe}\""
+         cmd "${line}")
+  string(REPLACE "pkg-config " "\"${PKG_CONFIG}\" " cmd "${cmd}")
+  string(REPLACE "/opt/aclight" "${prefix}" cmd "${cmd}")
+  run(sh -c "${cmd}")
+  run(${exe})
+  message(STATUS "docs line ${i} (${line}): ${RUN_OUTPUT}")
+endforeach()
+
 # 4. pkg-config consumer of the renderer (aclight-gl.pc), C++.
 if(EXPECT_GL)
   run(${PKG_CONFIG} --cflags --libs aclight-gl)

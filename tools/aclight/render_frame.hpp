@@ -1,4 +1,4 @@
-// The parameters → settings → image path of `aclight render` (DESIGN.md "Command line"), shared
+// The parameters → settings → image path of `aclight render` (docs/gpu.md "Command line"), shared
 // by `render` (one frame to a file) and `view` (frames served over HTTP, docs/view.md), so that a
 // frame `/frame` serves has exactly the pixels `render` writes for the same parameters.
 #pragma once
