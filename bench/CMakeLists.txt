@@ -17,6 +17,7 @@ if(TARGET bench_view AND TARGET aclight_gl)
   set(tools ${PROJECT_SOURCE_DIR}/tools/aclight)
   target_sources(bench_view PRIVATE ${tools}/render_frame.cpp ${tools}/render_common.cpp
                                     ${tools}/render_textures.cpp ${tools}/moment.cpp
+                                    ${tools}/sky_settings.cpp
                                     ${tools}/view_png.cpp)
   target_include_directories(bench_view PRIVATE ${tools})
   target_link_libraries(bench_view PRIVATE aclight_gl ZLIB::ZLIB)
