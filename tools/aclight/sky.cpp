@@ -55,10 +55,7 @@ int run_sky(const SkyArgs& args) {
     sky_t = real->t;
   }
   if (args.json) {
-    nlohmann::ordered_json j = snapshot_json(s, server_time);
-    j["sky_t"] = json_float(sky_t);
-    j["settings"] = settings_json(*settings);
-    std::cout << j.dump(2) << "\n";
+    std::cout << snapshot_json(s, server_time, sky_t, *settings).dump(2) << "\n";
     return 0;
   }
   std::cout << "t " << f(s.t);

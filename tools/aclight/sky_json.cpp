@@ -6,6 +6,7 @@
 
 #include "aclight/json.hpp"
 #include "aclight/load_region.hpp"
+#include "sky_settings.hpp"
 
 namespace aclight::cli {
 
@@ -24,7 +25,8 @@ nlohmann::ordered_json json_vec3(Vec3 v) {
   return nlohmann::ordered_json::array({json_float(v.x), json_float(v.y), json_float(v.z)});
 }
 
-nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s, bool server_time) {
+nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s, bool server_time, float sky_t,
+                                     const SnapshotSettings& settings) {
   nlohmann::ordered_json j;
   j["t"] = json_float(s.t);
   if (server_time) j["time"] = s.time;
@@ -63,6 +65,8 @@ nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s, bool server_ti
          {"properties", o.properties}});
   }
   j["sky_objects"] = std::move(objects);
+  j["sky_t"] = json_float(sky_t);
+  j["settings"] = settings_json(settings);
   return j;
 }
 

@@ -20,8 +20,10 @@ nlohmann::ordered_json json_vec3(Vec3 v);
 
 // The `sky --json` object: t, time (the server seconds used, only when `server_time`: absent for a
 // day fraction alone), year, day, day_group, day_group_name, ambient_level, ambient_level_raw,
-// ambient_color, sun, sun_color, fog, sky_objects, and extras.
-nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s, bool server_time);
+// ambient_color, sun, sun_color, fog, sky_objects, and extras; then sky_t (the day fraction of the
+// fog and sky objects) and the settings it was taken under.
+nlohmann::ordered_json snapshot_json(const AtmosphereSnapshot& s, bool server_time, float sky_t,
+                                     const SnapshotSettings& settings);
 
 // REGION argument (docs/dat.md "Records"): "builtin", a region JSON path, or a
 // client_portal.dat path.

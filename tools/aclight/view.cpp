@@ -113,8 +113,9 @@ int run(const ViewArgs& a) {
     auto snap = snapshot_at(region, *moment);
     if (!snap) return send_error(res, 400, snap.error());
     res.set_header("Cache-Control", "no-store");
-    res.set_content(snapshot_json(*snap, moment->server_seconds.has_value()).dump(2) + "\n",
-                    "application/json");
+    res.set_content(
+        snapshot_json(*snap, moment->server_seconds.has_value(), snap->t, {}).dump(2) + "\n",
+        "application/json");
   });
   server.Get("/curves", [&](const httplib::Request& req, httplib::Response& res) {
     auto q = curves_query(query_of(req));
