@@ -80,7 +80,7 @@ std::optional<std::int32_t> parse_index(const std::string& text, bool allow_nega
 // One row: sky --json's object (snapshot_json) without "sky_objects", with "sun_heading" and
 // "sun_pitch" in degrees.
 nlohmann::ordered_json sweep_row(const AtmosphereSnapshot& s, SunAngles angles) {
-  nlohmann::ordered_json row = snapshot_json(s);
+  nlohmann::ordered_json row = snapshot_json(s, false, s.t, {});
   row.erase("sky_objects");
   row["sun_heading"] = angles.heading;
   row["sun_pitch"] = angles.pitch;
