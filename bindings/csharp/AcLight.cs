@@ -113,6 +113,71 @@ namespace AcLight {
     public float Intensity, Falloff, ConeAngle;
   }
 
+  /// <summary>
+  /// The calendar at a server time (aclight_calendar): offsets 0, 8, 16, 20, 24, 28, 32, 36, 40;
+  /// 48 bytes.
+  /// </summary>
+  [StructLayout(LayoutKind.Sequential)]
+  public struct CalendarTime {
+    /// <summary>The game time evaluated (server seconds).</summary>
+    public double Time;
+    /// <summary>Server seconds at which the current day began.</summary>
+    public double TimeOfDayBegin;
+    public int Year;
+    /// <summary>0-based day of the year.</summary>
+    public int Day;
+    /// <summary>Index of the season (Region.SeasonName).</summary>
+    public int Season;
+    /// <summary>Index of the hour (Region.HourName).</summary>
+    public int Hour;
+    /// <summary>1 for a night hour, else 0 (an int, as in C).</summary>
+    public int IsNight;
+    /// <summary>The day group of that day; -1 without day groups.</summary>
+    public int DayGroup;
+    /// <summary>The day fraction.</summary>
+    public float T;
+  }
+
+  /// <summary>
+  /// A sky object's state at a moment (aclight_sky_object, SkyDesc::GetSky): offsets 0, 4, 8, 12,
+  /// 16, 20, 24, 28, 32, 36; 40 bytes.
+  /// </summary>
+  [StructLayout(LayoutKind.Sequential)]
+  public struct SkyObject {
+    /// <summary>0: not visible at this moment.</summary>
+    public uint GfxId;
+    public uint PesId;
+    /// <summary>Degrees.</summary>
+    public float Heading;
+    /// <summary>Degrees along the arc.</summary>
+    public float Rotation;
+    public float TexVelocityX, TexVelocityY;
+    /// <summary>Percentages; -1 where no keyframe replace sets them.</summary>
+    public float Transparent, Luminosity, MaxBright;
+    public uint Properties;
+  }
+
+  /// <summary>The ambient objects are lit with (aclight_object_ambient): 8 bytes.</summary>
+  [StructLayout(LayoutKind.Sequential)]
+  public struct ObjectAmbient {
+    public float Intensity;
+    public Rgb8 Color;
+  }
+
+  /// <summary>
+  /// The player's and the server's settings in their settled state (aclight_sky_settings): ints as
+  /// in C; a default value is retail's default. 12 bytes.
+  /// </summary>
+  [StructLayout(LayoutKind.Sequential)]
+  public struct SkySettings {
+    /// <summary>The server's environs option, fully blended (1-6, 9999; 0 none).</summary>
+    public int Environs;
+    /// <summary>Non-zero: LScape::SetDay, lighting from t = 0.5.</summary>
+    public int AlwaysDaylight;
+    /// <summary>Non-zero: the viewer in an enclosed cell (object ambient 0.2 white).</summary>
+    public int EnclosedCell;
+  }
+
   /// <summary>The library itself.</summary>
   public static class Library {
     /// <summary>"major.minor.patch" of the loaded libaclight.</summary>
@@ -172,6 +237,59 @@ namespace AcLight {
       return l;
     }
 
+    /// <summary>The lighting at day fraction t of dayGroup under settings; objectAmbient receives
+    /// the object ambient.</summary>
+    public Lighting SkyAt(int dayGroup, float t, SkySettings settings,
+                          out ObjectAmbient objectAmbient) {
+      Lighting l;
+      Native.Check(Native.aclight_sky_at_settings(Handle, dayGroup, t, ref settings, out l,
+                                                  out objectAmbient));
+      return l;
+    }
+
+    /// <summary>The calendar at server time serverSeconds.</summary>
+    public CalendarTime CalendarAt(double serverSeconds) {
+      CalendarTime c;
+      Native.Check(Native.aclight_calendar_at(Handle, serverSeconds, out c));
+      return c;
+    }
+
+    /// <summary>The retail date string at serverSeconds ("Leafdawning 11, 15 P.Y.").</summary>
+    public string DateString(double serverSeconds) {
+      Native.RegionHandle h = Handle;
+      return Native.ReadString(
+          (byte[] buf, UIntPtr cap, out UIntPtr len) =>
+              Native.aclight_calendar_date_string(h, serverSeconds, buf, cap, out len));
+    }
+
+    /// <summary>The name of hour `hour` (CalendarTime.Hour).</summary>
+    public string HourName(int hour) {
+      Native.RegionHandle h = Handle;
+      return Native.ReadString((byte[] buf, UIntPtr cap, out UIntPtr len) =>
+                                   Native.aclight_calendar_hour_name(h, hour, buf, cap, out len));
+    }
+
+    /// <summary>The name of season `season` (CalendarTime.Season).</summary>
+    public string SeasonName(int season) {
+      Native.RegionHandle h = Handle;
+      return Native.ReadString(
+          (byte[] buf, UIntPtr cap, out UIntPtr len) =>
+              Native.aclight_calendar_season_name(h, season, buf, cap, out len));
+    }
+
+    /// <summary>The sun's lerped heading (compass degrees) and pitch (degrees above the horizon) at
+    /// day fraction t of dayGroup (-1 as in SkyAt).</summary>
+    public void SunAngles(int dayGroup, float t, out double heading, out double pitch) {
+      Native.Check(Native.aclight_sun_angles(Handle, dayGroup, t, out heading, out pitch));
+    }
+
+    /// <summary>The sky objects of dayGroup at day fraction t, in the group's order.</summary>
+    public SkyObject[] SkyObjects(int dayGroup, float t) {
+      Native.RegionHandle h = Handle;
+      return Native.ReadSkyObjects((SkyObject[] o, UIntPtr cap, out UIntPtr n) =>
+                                       Native.aclight_sky_objects(h, dayGroup, t, o, cap, out n));
+    }
+
     public void Dispose() { handle_.Dispose(); }
 
     internal Native.RegionHandle Handle {
@@ -226,6 +344,40 @@ namespace AcLight {
       int applied;
       Native.Check(Native.aclight_clock_set_environs(Handle, option, out applied));
       return applied != 0;
+    }
+
+    /// <summary>The clock's calendar after its last Advance.</summary>
+    public CalendarTime Calendar {
+      get {
+        CalendarTime c;
+        Native.Check(Native.aclight_clock_calendar(Handle, out c));
+        return c;
+      }
+    }
+
+    /// <summary>The sky objects of the clock's last frame.</summary>
+    public SkyObject[] SkyObjects {
+      get {
+        Native.ClockHandle h = Handle;
+        return Native.ReadSkyObjects((SkyObject[] o, UIntPtr cap, out UIntPtr n) =>
+                                         Native.aclight_clock_sky_objects(h, o, cap, out n));
+      }
+    }
+
+    /// <summary>CellManager::ChangePosition: true sets the object ambient to 0.2 white (an
+    /// enclosed cell), false back to the landscape's; the next relight sets the landscape's.
+    /// </summary>
+    public void SetEnclosedCell(bool enclosed) {
+      Native.Check(Native.aclight_clock_set_enclosed_cell(Handle, enclosed ? 1 : 0));
+    }
+
+    /// <summary>The clock's object ambient now.</summary>
+    public ObjectAmbient ObjectAmbient {
+      get {
+        ObjectAmbient o;
+        Native.Check(Native.aclight_clock_object_ambient(Handle, out o));
+        return o;
+      }
     }
 
     public void Dispose() { handle_.Dispose(); }
@@ -406,6 +558,28 @@ namespace AcLight {
       }
     }
 
+    // The two-call pattern of the C API's caller buffers (docs/c-api.md "Rules"): the size first,
+    // then the buffer.
+    internal delegate int StringCall(byte[] buf, UIntPtr capacity, out UIntPtr length);
+    internal delegate int ArrayCall(SkyObject[] output, UIntPtr capacity, out UIntPtr count);
+
+    internal static string ReadString(StringCall call) {
+      UIntPtr length;
+      Check(call(null, UIntPtr.Zero, out length));
+      var buf = new byte[(int)length.ToUInt64() + 1];
+      Check(call(buf, (UIntPtr)buf.Length, out length));
+      return Encoding.UTF8.GetString(buf, 0, (int)length.ToUInt64());
+    }
+
+    internal static SkyObject[] ReadSkyObjects(ArrayCall call) {
+      UIntPtr count;
+      Check(call(null, UIntPtr.Zero, out count));
+      var objects = new SkyObject[(int)count.ToUInt64()];
+      if (objects.Length > 0)
+        Check(call(objects, (UIntPtr)objects.Length, out count));
+      return objects;
+    }
+
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
     internal static extern IntPtr aclight_version();
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
@@ -452,6 +626,44 @@ namespace AcLight {
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
     internal static extern int aclight_clock_set_environs(ClockHandle clock, int option,
                                                           out int applied);
+
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_calendar_at(RegionHandle region, double serverSeconds,
+                                                   out CalendarTime c);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_calendar_date_string(RegionHandle region,
+                                                            double serverSeconds, [Out] byte[] buf,
+                                                            UIntPtr capacity, out UIntPtr length);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_calendar_hour_name(RegionHandle region, int hour,
+                                                          [Out] byte[] buf, UIntPtr capacity,
+                                                          out UIntPtr length);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_calendar_season_name(RegionHandle region, int season,
+                                                            [Out] byte[] buf, UIntPtr capacity,
+                                                            out UIntPtr length);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_sun_angles(RegionHandle region, int dayGroup, float t,
+                                                  out double heading, out double pitch);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_sky_objects(RegionHandle region, int dayGroup, float t,
+                                                   [Out] SkyObject[] output, UIntPtr capacity,
+                                                   out UIntPtr count);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_sky_at_settings(RegionHandle region, int dayGroup, float t,
+                                                       ref SkySettings settings, out Lighting l,
+                                                       out ObjectAmbient objectAmbient);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_clock_calendar(ClockHandle clock, out CalendarTime c);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_clock_sky_objects(ClockHandle clock,
+                                                         [Out] SkyObject[] output, UIntPtr capacity,
+                                                         out UIntPtr count);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_clock_set_enclosed_cell(ClockHandle clock, int enclosed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+    internal static extern int aclight_clock_object_ambient(ClockHandle clock,
+                                                            out ObjectAmbient objectAmbient);
 
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
     internal static extern UIntPtr aclight_ubo_size();

@@ -78,9 +78,16 @@ static class AcLightTest {
   // ---- ABI: every marshalled struct matches the C layout, field by field. ----
   static void TestLayout(string layoutFile, bool staticLights) {
     var types = new Dictionary<string, Type> {
-      { "Lighting", typeof(Lighting) },   { "Rgb8", typeof(Rgb8) },
-      { "Vec3", typeof(Vec3) },           { "Model", typeof(Model) },
-      { "UboLayout", typeof(UboLayout) }, { "StaticLight", typeof(StaticLight) },
+      { "Lighting", typeof(Lighting) },
+      { "Rgb8", typeof(Rgb8) },
+      { "Vec3", typeof(Vec3) },
+      { "Model", typeof(Model) },
+      { "UboLayout", typeof(UboLayout) },
+      { "StaticLight", typeof(StaticLight) },
+      { "CalendarTime", typeof(CalendarTime) },
+      { "SkyObject", typeof(SkyObject) },
+      { "ObjectAmbient", typeof(ObjectAmbient) },
+      { "SkySettings", typeof(SkySettings) },
     };
     var seen = new Dictionary<string, int>();
     foreach (string line in File.ReadAllLines(layoutFile)) {
@@ -101,6 +108,10 @@ static class AcLightTest {
     // Every public field of the C# structs has a C counterpart (none added on one side only).
     Check(seen.ContainsKey("Lighting") && seen["Lighting"] == typeof(Lighting).GetFields().Length,
           "every Lighting field is in the C layout");
+    foreach (string name in new[] { "CalendarTime", "SkyObject", "ObjectAmbient", "SkySettings" }) {
+      Check(seen.ContainsKey(name) && seen[name] == types[name].GetFields().Length,
+            "every " + name + " field is in the C layout");
+    }
     Check(seen.ContainsKey("StaticLight") == staticLights,
           "StaticLight layout present iff the header has it");
     if (staticLights) {
@@ -434,6 +445,62 @@ static class AcLightTest {
                                   "Bake(null lights)");
   }
 
+  // ---- Calendar, sun angles, sky objects, settings (docs/c-api.md; numbers as in
+  // tests/capi/capi_sky_state_test.c, worked by hand there). ----
+  static void TestCalendarAndSkyState() {
+    using (Region region = Region.Open("builtin")) {
+      // 14478210 s: 1900.5 days after the zero time: year 15, day 100, Midsong, group 10.
+      CalendarTime c = region.CalendarAt(14478210.0);
+      Check(c.Year == 15 && c.Day == 100 && c.Season == 3 && c.Hour == 8 && c.IsNight == 0 &&
+                c.DayGroup == 10 && c.T == 0.5f && c.TimeOfDayBegin == 14474400.0,
+            "CalendarAt(14478210)");
+      Check(region.DateString(14478210.0) == "Leafdawning 11, 15 P.Y.",
+            "DateString " + region.DateString(14478210.0));
+      Check(region.HourName(c.Hour) == "Midsong", "HourName(8)");
+      Check(region.SeasonName(c.Season) == "Leafdawning", "SeasonName(3)");
+      ThrowsAcLight(() => region.HourName(16), "hour 16 out of range", "HourName(16)");
+
+      // Sunny at t 0.5: heading 90, pitch 20 + 70·(0.5 − 0.27)/(0.61 − 0.27).
+      double heading, pitch;
+      region.SunAngles(0, 0.5f, out heading, out pitch);
+      Near(heading, 90.0, 1e-9, "SunAngles heading");
+      Near(pitch, 67.352938, 1e-4, "SunAngles pitch");
+
+      SkyObject[] objects = region.SkyObjects(0, 0.5f);
+      Check(objects.Length == 7, "7 sky objects");
+      Check(objects[0].GfxId == 0x01001348u && objects[1].GfxId == 0u,
+            "the sun shown, the amber moon hidden at noon");
+      Check(objects[5].TexVelocityX == -0.013f && objects[5].TexVelocityY == 0.013f,
+            "cloud band scroll");
+
+      // Environs 1 settled: level 0.4, colour (150, 0, 0) verbatim; enclosed: 0.2 white.
+      var settings = new SkySettings();
+      settings.Environs = 1;
+      ObjectAmbient o;
+      Lighting l = region.SkyAt(0, 0.5f, settings, out o);
+      Check(l.AmbientLevel == 0.4f && l.AmbientColor.Equals(new Rgb8(150, 0, 0)) &&
+                o.Color.Equals(new Rgb8(150, 0, 0)),
+            "environs 1");
+      settings = new SkySettings();
+      settings.EnclosedCell = 1;
+      region.SkyAt(0, 0.5f, settings, out o);
+      Check(o.Intensity == 0.2f && o.Color.Equals(new Rgb8(255, 255, 255)), "enclosed cell");
+      settings.Environs = 101;
+      ThrowsAcLight(() => region.SkyAt(0, 0.5f, settings, out o), "changes sounds only",
+                    "environs 101");
+
+      using (var clock = new Clock(region)) {
+        clock.Advance(0.0);
+        CalendarTime cc = clock.Calendar;
+        Check(cc.Year == 10 && cc.Day == 0 && cc.Hour == 7 && cc.DayGroup == 16,
+              "Clock.Calendar at 0");
+        Check(clock.SkyObjects.Length == 7, "Clock.SkyObjects");
+        clock.SetEnclosedCell(true);
+        Check(clock.ObjectAmbient.Intensity == 0.2f, "Clock.SetEnclosedCell(true)");
+      }
+    }
+  }
+
   static int Main(string[] args) {
     var opt = new Dictionary<string, string>();
     for (int i = 0; i + 1 < args.Length; i += 2) opt[args[i]] = args[i + 1];
@@ -454,6 +521,7 @@ static class AcLightTest {
     TestClock();
     TestUbo();
     TestStaticLights(staticLights);
+    TestCalendarAndSkyState();
     Console.WriteLine(passed_ + " passed, " + failed_ + " failed");
     return failed_ == 0 ? 0 : 1;
   }

@@ -29,6 +29,35 @@ int main(void) {
   /* The enums the binding passes as C# enums (int). */
   printf("Model * %zu\n", sizeof(aclight_model));
   printf("UboLayout * %zu\n", sizeof(aclight_ubo_layout));
+  SIZE(aclight_calendar, "CalendarTime");
+  FIELD(aclight_calendar, "CalendarTime", time, "Time");
+  FIELD(aclight_calendar, "CalendarTime", time_of_day_begin, "TimeOfDayBegin");
+  FIELD(aclight_calendar, "CalendarTime", year, "Year");
+  FIELD(aclight_calendar, "CalendarTime", day, "Day");
+  FIELD(aclight_calendar, "CalendarTime", season, "Season");
+  FIELD(aclight_calendar, "CalendarTime", hour, "Hour");
+  FIELD(aclight_calendar, "CalendarTime", is_night, "IsNight");
+  FIELD(aclight_calendar, "CalendarTime", day_group, "DayGroup");
+  FIELD(aclight_calendar, "CalendarTime", t, "T");
+  SIZE(aclight_sky_object, "SkyObject");
+  FIELD(aclight_sky_object, "SkyObject", gfx_id, "GfxId");
+  FIELD(aclight_sky_object, "SkyObject", pes_id, "PesId");
+  FIELD(aclight_sky_object, "SkyObject", heading, "Heading");
+  FIELD(aclight_sky_object, "SkyObject", rotation, "Rotation");
+  FIELD(aclight_sky_object, "SkyObject", tex_velocity, "TexVelocityX");
+  printf("SkyObject TexVelocityY %zu\n",
+         offsetof(aclight_sky_object, tex_velocity) + sizeof(float));
+  FIELD(aclight_sky_object, "SkyObject", transparent, "Transparent");
+  FIELD(aclight_sky_object, "SkyObject", luminosity, "Luminosity");
+  FIELD(aclight_sky_object, "SkyObject", max_bright, "MaxBright");
+  FIELD(aclight_sky_object, "SkyObject", properties, "Properties");
+  SIZE(aclight_object_ambient, "ObjectAmbient");
+  FIELD(aclight_object_ambient, "ObjectAmbient", intensity, "Intensity");
+  FIELD(aclight_object_ambient, "ObjectAmbient", color, "Color");
+  SIZE(aclight_sky_settings, "SkySettings");
+  FIELD(aclight_sky_settings, "SkySettings", environs, "Environs");
+  FIELD(aclight_sky_settings, "SkySettings", always_daylight, "AlwaysDaylight");
+  FIELD(aclight_sky_settings, "SkySettings", enclosed_cell, "EnclosedCell");
 #ifdef ACLIGHT_TEST_STATIC_LIGHTS
   SIZE(aclight_static_light, "StaticLight");
   FIELD(aclight_static_light, "StaticLight", type, "Type");
