@@ -31,7 +31,8 @@ TEST(GlSettingsCli, AlwaysDaylightRendersTheNoonAndReportsTheDayGroup) {
   // t 0.1 with always-daylight is lit from t 0.5: the retail truncated noon colour of a flat
   // vertex, (255, 232, 196) (derived in GlCliTests.FlatTopNoonIsTheRetailTruncatedNoonColour).
   const test::CliRun r = test::run_cli(
-      "render builtin --terrain flat --view top --size 16x16 --blocks 1 --t 0.1 --group 0 --albedo white "
+      "render builtin --terrain flat --view top --size 16x16 --blocks 1 --t 0.1 --group 0 --albedo "
+      "white "
       "--always-daylight -o \"" +
       out + "\"");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -46,7 +47,8 @@ TEST(GlSettingsCli, EnvironsAmbientOnFlatTerrain) {
   // 151). CLandBlockStruct::calc_lighting on N = (0, 0, 1): c = min(1, float(float(C/255)·S.z) +
   // float(L·A/255)) = (0.92986, 0.59733, 0.41952), bytes trunc(c·255) = (237, 152, 106).
   const test::CliRun r = test::run_cli(
-      "render builtin --terrain flat --view top --size 16x16 --blocks 1 --t 0.5 --group 0 --albedo white "
+      "render builtin --terrain flat --view top --size 16x16 --blocks 1 --t 0.5 --group 0 --albedo "
+      "white "
       "--environs 1 -o \"" +
       out + "\"");
   ASSERT_EQ(r.code, 0) << r.err;
