@@ -213,6 +213,17 @@ TEST_F(BadInput, RegionOutputGoesToTheFileNamed) {
   EXPECT_EQ(*back, builtin_region());
 }
 
+// Results on stdout, notes on stderr (docs/cli.md "stdout and stderr"): a command whose result
+// is a file prints nothing on stdout and notes "wrote FILE" on stderr.
+TEST_F(BadInput, AFileResultLeavesStdoutEmpty) {
+  const std::string file = dir_.file("curves.png");
+  const test::CliRun r = test::run_cli("curves builtin --group 0 -o " + quoted(file));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("wrote " + file + " (", 0), 0u) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(file));
+}
+
 TEST_F(BadInput, VersionPrintsTheVersionAndExits0) {
   const test::CliRun r = test::run_cli("--version");
   EXPECT_EQ(r.code, 0) << r.err;
