@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aclight/json.hpp"
+#include "aclight/spelling.hpp"
 #include "common/hex.hpp"
 
 namespace aclight {
@@ -249,21 +250,6 @@ class Fields {
     if (nearest != nullptr) why += std::string(" (did you mean \"") + nearest + "\"?)";
     return why + " (--lenient ignores it)";
   }
-  static std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diag = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diag = up;
-      }
-    }
-    return row[b.size()];
-  }
-
   const json& obj_;
   std::string path_;
   bool lenient_;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aclight/spelling.hpp"
 #include "command.hpp"
 
 namespace aclight::cli {
@@ -33,27 +34,12 @@ int fail(const std::string& message) {
 
 namespace {
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The candidate nearest to `word` when it is within a third of the word's length (at least 1).
 std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& names) {
   std::optional<std::string> best;
   std::size_t best_d = std::max<std::size_t>(1, word.size() / 3) + 1;
   for (const std::string& n : names) {
-    const std::size_t d = edit_distance(word, n);
+    const std::size_t d = aclight::edit_distance(word, n);
     if (d < best_d) {
       best_d = d;
       best = n;
