@@ -6,26 +6,7 @@
 #include <string.h>
 
 #include "aclight/aclight.h"
-
-static int g_failures = 0;
-
-#define CHECK(cond)                                                            \
-  do {                                                                         \
-    if (!(cond)) {                                                             \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++g_failures;                                                            \
-    }                                                                          \
-  } while (0)
-
-#define CHECK_NEAR(a, b, tol)                                                                   \
-  do {                                                                                          \
-    double a_ = (a), b_ = (b);                                                                  \
-    if (!(fabs(a_ - b_) <= (tol))) {                                                            \
-      fprintf(stderr, "%s:%d: %s = %.9g, expected %.9g (tol %g)\n", __FILE__, __LINE__, #a, a_, \
-              b_, (double)(tol));                                                               \
-      ++g_failures;                                                                             \
-    }                                                                                           \
-  } while (0)
+#include "capi_check.h"
 
 static aclight_static_light point_light(float x, float y, float z, float r, float g, float b,
                                         float intensity, float falloff) {

@@ -8,28 +8,9 @@
 #include <string.h>
 
 #include "aclight/aclight.h"
+#include "capi_check.h"
 
 int capi_sky_state_tests(void);
-
-static int g_fail = 0;
-
-#define CHECK(cond)                                                            \
-  do {                                                                         \
-    if (!(cond)) {                                                             \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++g_fail;                                                                \
-    }                                                                          \
-  } while (0)
-
-#define CHECK_NEAR(a, b, tol)                                                                   \
-  do {                                                                                          \
-    double a_ = (a), b_ = (b);                                                                  \
-    if (!(fabs(a_ - b_) <= (tol))) {                                                            \
-      fprintf(stderr, "%s:%d: %s = %.9g, expected %.9g (tol %g)\n", __FILE__, __LINE__, #a, a_, \
-              b_, (double)(tol));                                                               \
-      ++g_fail;                                                                                 \
-    }                                                                                           \
-  } while (0)
 
 static uint32_t float_bits(float f) {
   uint32_t u;
@@ -234,12 +215,12 @@ static void test_clock_state(const aclight_region* region) {
 int capi_sky_state_tests(void) {
   aclight_region* region = NULL;
   CHECK(aclight_region_open("builtin", &region) == ACLIGHT_OK);
-  if (!region) return g_fail;
+  if (!region) return g_failures;
   test_calendar(region);
   test_sun_angles(region);
   test_sky_objects(region);
   test_settings(region);
   test_clock_state(region);
   aclight_region_close(region);
-  return g_fail;
+  return g_failures;
 }
