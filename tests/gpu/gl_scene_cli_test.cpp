@@ -6,6 +6,7 @@
 #include "aclight/image.hpp"
 #include "gpu/gl_test_support.hpp"
 #include "support/cli_runner.hpp"
+#include "support/temp_dir.hpp"
 
 namespace aclight {
 namespace ACLIGHT_TEST_LOCAL {
@@ -13,8 +14,10 @@ namespace ACLIGHT_TEST_LOCAL {
 #ifdef ACLIGHT_CLI
 class GlSceneCli : public ::testing::Test {
  protected:
+  // Each test its own directory (test::TempDir): ctest runs these cases in parallel, and a shared
+  // frame.png let one case read the other's frame.
   void SetUp() override {
-    dir_ = std::string(ACLIGHT_TEST_TMP) + "/scene_cli";
+    dir_ = tmp_.path().string();
     ASSERT_EQ(test::run_cli("synth assets -o \"" + dir_ + "\"").code, 0);
   }
   Result<RgbaImage> render(const std::string& flags) {
@@ -31,6 +34,7 @@ class GlSceneCli : public ::testing::Test {
     const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4];
     return p[0] + p[1] + p[2];
   }
+  test::TempDir tmp_;
   std::string dir_;
 };
 
