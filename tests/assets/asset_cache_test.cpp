@@ -173,5 +173,5 @@ TEST_F(AssetCacheTest, ManyThreadsShareOneCache) {
   EXPECT_EQ(s.hits + s.misses, 5u + 8u * 200u * 2u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

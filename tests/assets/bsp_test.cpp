@@ -174,5 +174,5 @@ TEST(BspDeathTest, EncodingACyclicTreeStops) {
   EXPECT_DEATH(encode_gfxobj(g), "reached twice");
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

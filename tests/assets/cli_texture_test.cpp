@@ -220,5 +220,5 @@ TEST_F(CliTexture, ContactSheet) {
   EXPECT_EQ(test::run_cli("extract " + dat_ + " 0x06000001 --contact-sheet " + file).code, 2);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

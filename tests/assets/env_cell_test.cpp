@@ -160,5 +160,5 @@ TEST(EnvCell, MalformedRecords) {
   EXPECT_NE(c.error().message.find("byte offset 86"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

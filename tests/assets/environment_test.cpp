@@ -212,5 +212,5 @@ TEST(Environment, TriangulateWithTheCellsSurfaces) {
   EXPECT_EQ(mesh.skipped_faces, 2u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -296,5 +296,5 @@ TEST(GfxObjDegradeInfo, RoundTripByHand) {
   EXPECT_NE(truncated.error().message.find("0x11000001"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -135,5 +135,5 @@ TEST(LandBlockInfo, MalformedRecords) {
   EXPECT_NE(info.error().message.find("byte offset 112"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

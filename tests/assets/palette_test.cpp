@@ -87,5 +87,5 @@ TEST(Palette, EndOfRetailSizesRoundTrip) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

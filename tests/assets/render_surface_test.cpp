@@ -203,5 +203,5 @@ TEST(PixelFormat, RetailBitsPerPixel) {
   EXPECT_FALSE(render_surface_expected_length(PixelFormat::kCustomRawJpeg, 4, 4).has_value());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -336,5 +336,5 @@ TEST(FrameMath, RetailRules) {
   EXPECT_EQ(f.orientation, (Quaternion{0, 0, 0, 1}));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -221,5 +221,5 @@ TEST_F(ShowCli, LsByType) {
   EXPECT_EQ(r.code, 2);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

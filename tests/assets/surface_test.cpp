@@ -379,5 +379,5 @@ TEST(SurfaceState, FromALoadedSurface) {
   EXPECT_EQ(surface_render_state(broken).alpha_ref, 0);  // translucent: the test is off
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -86,5 +86,5 @@ TEST(SurfaceTexture, BadInputNamesIdAndOffset) {
       << cut.error().message;
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

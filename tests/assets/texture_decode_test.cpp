@@ -257,5 +257,5 @@ TEST(TextureDecode, DepthBumpAndUnknownFormatsAreUnsupported) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

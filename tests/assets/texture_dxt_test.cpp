@@ -196,5 +196,5 @@ TEST(TextureDxt, Dxt5AgreesWithLibsquish) {
   compare_with_libsquish(PixelFormat::kDxt5, squish::kDxt5, 16);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -124,5 +124,5 @@ TEST(TextureJpeg, GarbageTruncationAndSizeLimitsAreErrors) {
   EXPECT_NE(limited.error().message.find("32 × 32"), std::string::npos) << limited.error().message;
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

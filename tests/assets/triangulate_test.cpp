@@ -171,5 +171,5 @@ TEST(Triangulate, GfxObjPentagon) {
   EXPECT_EQ(mesh.subsets[0].positions[8], (Vec3{4, 16, 0}));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

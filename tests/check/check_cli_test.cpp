@@ -210,5 +210,5 @@ TEST_F(CheckCli, UsageErrorsExitTwo) {
   EXPECT_NE(missing.err.find("absent.dat"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -368,5 +368,5 @@ TEST(DatCheck, StageNames) {
   EXPECT_STREQ(dat_check_stage_name(DatCheckStage::kInternal), "internal");
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -96,5 +96,5 @@ TEST(SynthAssetsCheck, CliOnSynthAssetsExitsZero) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -73,5 +73,5 @@ TEST(Colour, ScaleColorHasTheBitsOfTheFloatProducts) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight::detail

@@ -51,5 +51,5 @@ TEST(CopyProbeDeathTest, SizeMismatchStops) {
   EXPECT_DEATH(timed_copy(src, dst, 1), "source and destination sizes differ");
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -80,5 +80,5 @@ TEST(ThreadPool, GrowsOnRequestOnly) {
   for (auto& h : hits) EXPECT_EQ(h.load(), 1);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight::detail

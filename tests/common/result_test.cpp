@@ -1,8 +1,9 @@
+#include "aclight/result.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 
-#include "aclight/result.hpp"
 #include "aclight/types.hpp"
 #include "common/check.hpp"
 
@@ -71,7 +72,9 @@ TEST(ResultMacros, TryReturnsTheErrorFromAStatusFunction) {
   EXPECT_EQ(s.error().message, "5 is odd");
 }
 
-void needs_four(int n) { ACLIGHT_CHECK(n == 4, "n must be four"); }
+void needs_four(int n) {
+  ACLIGHT_CHECK(n == 4, "n must be four");
+}
 
 TEST(CheckDeathTest, AViolatedPreconditionAbortsWithItsMessage) {
   needs_four(4);

@@ -51,5 +51,5 @@ TEST(ThreadPool, SingleThreadPoolRunsOnCaller) {
   EXPECT_EQ(n, 5);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight::detail

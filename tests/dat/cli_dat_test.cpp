@@ -120,5 +120,5 @@ TEST_F(CliDat, RegionJsonEncodeAndDat) {
   EXPECT_TRUE(region_from_json(bj.out).ok());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -168,5 +168,5 @@ TEST(DatHandmade, HeaderFileSizeSmallerThanRealSizeIsAccepted) {
   check_two_level(*dat);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

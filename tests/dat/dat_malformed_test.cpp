@@ -283,5 +283,5 @@ TEST_F(DatMalformed, MissingFile) {
   EXPECT_NE(dat.error().message.find("nope.dat"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -231,7 +231,7 @@ TEST(DatRoundTrip, SyntheticWorldSmall) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight
 
 namespace aclight {
@@ -272,5 +272,5 @@ TEST(DatRoundTrip, WholeSyntheticWorld) {
   EXPECT_EQ(dat->find(landblock_id(255, 0)).error().code, ErrorCode::kNotFound);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -224,5 +224,5 @@ TEST(GlCliTests, PortalTexturesTheTerrainAndMissingImagesAreNamed) {
 }
 #endif
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -214,5 +214,5 @@ TEST(GlFogTests, ClearColourIsBlack) {
   EXPECT_GT(q[0] + q[1] + q[2], 0);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

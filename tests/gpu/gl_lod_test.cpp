@@ -98,5 +98,5 @@ TEST(GlLodTests, RingsAreLitFromTheirCoarseNormals) {
   EXPECT_GT(coarse_differs, 100);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -155,5 +155,5 @@ TEST(GlObjects, BackFacesAreCulled) {
   EXPECT_EQ(img2->rgba[8 * 16 * 4 + 8 * 4 + 1], 255);  // green of 0xFF80FF40
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -122,7 +122,7 @@ TEST(GlParityTests, OtherPresetsBitIdentical) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight
 
 namespace aclight {
@@ -152,5 +152,5 @@ TEST(GlParityTests, ReservedSlotsAreNotRead) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

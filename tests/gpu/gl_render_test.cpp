@@ -224,5 +224,5 @@ TEST(GlRenderTests, EveryPresetRendersAPerspectiveView) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -67,5 +67,5 @@ TEST_F(GlSceneCli, ObjectsNeedAPortal) {
 }
 #endif
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

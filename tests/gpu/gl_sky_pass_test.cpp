@@ -144,5 +144,5 @@ TEST(GlSkyPass, FarPlaneIsFourTimesTheCameras) {
   expect_near_bytes(centre(*far_img), 0.0, 0.0, 0.0);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -225,5 +225,5 @@ TEST(GlTerrainTextureTests, MissingImagesAreAnErrorNamingTheId) {
   EXPECT_EQ(cache.stats().in_use, 0u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -98,5 +98,5 @@ TEST(SrgbToLabTest, KnownColours) {
   EXPECT_NEAR(o.b, 7.111383, 1e-5);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

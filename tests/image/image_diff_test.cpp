@@ -212,5 +212,5 @@ TEST_F(ImageDiffTest, VerdictThresholdIsOneByte) {
   EXPECT_EQ(c->verdict, WarmthVerdict::kCooler);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

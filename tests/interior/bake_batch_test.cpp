@@ -195,5 +195,5 @@ TEST(BakeBatch, ScalarLoopIsTheReference) {
   EXPECT_FALSE(bake_simd_target().empty());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

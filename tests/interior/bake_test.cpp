@@ -166,5 +166,5 @@ TEST(Bake, BytesTruncateNotRound) {
             (Rgba8{254, 127, 0, 255}));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -193,5 +193,5 @@ TEST(D3DLighting, BatchMatchesPerVertex) {
   EXPECT_EQ(out[0], d3d_light_vertex(u, D3DMaterial{}, p[0], n[0]));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -151,5 +151,5 @@ TEST(SyntheticDungeonGl, CorridorThroughThePortals) {
   (void)write_png_rgba(std::string(ACLIGHT_TEST_TMP) + "/interior_cells.png", *img);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -439,5 +439,5 @@ TEST(InteriorGl, FalloffPicture) {
   std::printf("wrote %s\n", path.c_str());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -66,5 +66,5 @@ TEST(LightList, RetailCaps) {
   EXPECT_EQ(dynamics.lights().back().id, 43u);  // distance 7
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -174,5 +174,5 @@ TEST(Device, CachedSlotKeepsTheLightLastSent) {
   EXPECT_EQ(dev.state(Color8{51, 255, 255, 255}).ambient, (Color8{51, 255, 255, 255}));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -93,5 +93,5 @@ TEST(PlayerLight, WhitePointTwoAbove) {
   EXPECT_EQ(kPlayerLightId, 0u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

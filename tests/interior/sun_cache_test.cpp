@@ -47,5 +47,5 @@ TEST(SunCache, DisabledByDefaultGivesTheCurrentSun) {
   EXPECT_FALSE(cache.last_sent());  // what retail would have done is still tracked
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -87,5 +87,5 @@ TEST(Base64, Rfc4648Vectors) {
   EXPECT_FALSE(base64_decode("Z=9v").ok());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

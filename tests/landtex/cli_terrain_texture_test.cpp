@@ -150,5 +150,5 @@ TEST_F(CliTerrainTexture, ErrorsAreClear) {
   EXPECT_NE(r.err.find("0x05F00001"), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -124,5 +124,5 @@ TEST(LandSurfCache, RetainedSurfacesAreReusedThenEvicted) {
   EXPECT_EQ(cache.stats().in_use, 2u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -57,7 +57,7 @@ TEST(PaletteCode, ReadsCornerWordsOfTheBlock) {
 }
 
 TEST(PaletteCode, SingleTextureFlag) {
-  EXPECT_TRUE(single_texture(0x10000000u));   // all BarrenRock, no road
+  EXPECT_TRUE(single_texture(0x10000000u));  // all BarrenRock, no road
   // The grass, grass, dirt, dirt example (docs/terrain-texture.md "Worked examples"): types differ
   EXPECT_FALSE(single_texture(0x10008508u));
   // The west-road example (docs/terrain-texture.md "Worked examples"): road values differ
@@ -295,5 +295,5 @@ TEST(OutputSize, DerethTable) {
   EXPECT_EQ(cell_texture_size(16, 0x40008508u), 8u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -437,5 +437,5 @@ TEST(MipChain, FourLevelsBoxFilteredRoundHalfUp) {
   EXPECT_EQ(mip_chain_bytes(2), 4u * (4 + 1));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

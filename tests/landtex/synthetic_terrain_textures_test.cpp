@@ -80,5 +80,5 @@ TEST(SyntheticTerrainTextures, EveryBuiltinCellMergesStrictly) {
   EXPECT_GT(blended, 10u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -86,5 +86,5 @@ TEST(DatTerrainImages, ErrorsNameTheId) {
   EXPECT_NE(dangling.error().message.find("0x05000003"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -378,5 +378,5 @@ TEST(BatchDeathTest, SizeMismatchStopsInEveryBuild) {
                "the normals \\(x, y, z\\) and the output differ in size");
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

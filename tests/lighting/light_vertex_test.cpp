@@ -89,5 +89,5 @@ TEST(PackedNormal, EncodingAndDecoding) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

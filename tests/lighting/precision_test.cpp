@@ -132,5 +132,5 @@ TEST(Precision, FloatVersusX87DoubleRetailTerrain) {
   EXPECT_LE(st.bytes_differing, st.vertices * 3 / 100000);  // < 1e-5 of the bytes
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -329,5 +329,5 @@ TEST(LegacySky, EmissiveAmbientAndSun) {
   EXPECT_BITS(c.b, 0x3f3efeff);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -64,5 +64,5 @@ TEST(ToByte, MatchesDoubleTruncationOverTheUnitInterval) {
   EXPECT_GT(checked, 75000000u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -77,5 +77,5 @@ TEST(Landblock, SyntheticNeighboursShareEdges) {
   EXPECT_EQ(*back, a);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

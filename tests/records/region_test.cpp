@@ -318,5 +318,5 @@ TEST(RegionDecode, EveryTruncationIsAnError) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

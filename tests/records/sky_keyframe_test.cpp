@@ -40,5 +40,5 @@ TEST(SkyKeyframe, ConvertTimeOfDay_ExposesAmbBrightScalar) {
   EXPECT_EQ(k.dir_heading, 90.0f);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -155,5 +155,5 @@ TEST(TerrainDesc, BuiltinRegionHasDerethShapedSampleTerrain) {
   EXPECT_EQ(*back, r);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -140,5 +140,5 @@ TEST(LodWindow, SeamsAreWatertightWhereRetailStitches) {
               stitched, worst, lowered, lowered_strictly);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

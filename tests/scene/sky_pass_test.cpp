@@ -179,5 +179,5 @@ TEST(GameSkyObjects, TextureScroll) {
   EXPECT_EQ(o.uv_offset(10.0), (Uv{0.0f, 0.0f}));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

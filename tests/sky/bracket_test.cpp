@@ -116,5 +116,5 @@ TEST(Bracket, ClampedRatioIsNonRetailOption) {
             bits(bracket(group_with_begins({0.0f, 0.25f}), 0.3f)->ratio));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -82,5 +82,5 @@ TEST(BuiltinRegion, SunnyNoonSnapshot) {
   EXPECT_EQ(test::bits(s->sun.z), 0x3F355D71u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

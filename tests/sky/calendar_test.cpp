@@ -190,5 +190,5 @@ TEST(Calendar, FreeFunctionMatchesTheClass) {
   EXPECT_EQ(calendar_at(gt, 123456789.0), Calendar(gt).at(123456789.0));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -116,5 +116,5 @@ TEST_F(SkyCli, CurvesWritesAPng) {
   EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp"));
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -50,5 +50,5 @@ TEST(DayGroup, WholeYear10WithFourGroups) {
   EXPECT_EQ(got, expected);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

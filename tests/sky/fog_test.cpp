@@ -85,5 +85,5 @@ TEST(HeldFog, DeviceDefaultsWhenNoBracketDefinesFog) {
   EXPECT_EQ(held_fog(DayGroup{}, 0.5f), f);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -145,5 +145,5 @@ TEST(LightingLerp, ObjectAmbientIntensity) {
   EXPECT_EQ(bits(object_ambient_intensity(0.4f, Vec3{1.2f, 0.0f, 0.5f})), 0x3F28F5C3u);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

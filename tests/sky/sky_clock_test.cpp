@@ -280,5 +280,5 @@ TEST(ObjectAmbient, OutdoorAndEnclosedCells) {
   EXPECT_EQ(bits(clock.snapshot().object_ambient_intensity), 0x3F00E74Eu);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

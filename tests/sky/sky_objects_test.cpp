@@ -115,5 +115,5 @@ TEST(SkyObjects, NoKeyframesStillPlacesObjects) {
   EXPECT_TRUE(sky_objects(DayGroup{}, 0.5f).empty());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -74,5 +74,5 @@ TEST(WeatherSystem, RolloverIsAtTheBoundaryNotBefore) {
   EXPECT_EQ(clock.advance(boundary).snapshot.day, 1);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -261,5 +261,5 @@ TEST_F(SynthAssetsCli, CompressedOutputReadsTheSameAndBadDirectoriesFail) {
   EXPECT_NE(bad.err.find(dir_.file("file") + "/sub"), std::string::npos) << bad.err;
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -669,5 +669,5 @@ TEST_F(SyntheticAssets, CompressedRecordsReadTheSame) {
   }
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

@@ -43,5 +43,5 @@ TEST(SyntheticLandblock, DeterministicAndSeeded) {
   EXPECT_EQ(synthetic_landblock(40, 50).id, 0x2832FFFFu);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

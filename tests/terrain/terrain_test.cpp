@@ -301,5 +301,5 @@ TEST(TerrainDeathTest, PolySizeOutsideTheLodsStops) {
   EXPECT_DEATH(build_terrain_block(flat, table, 16), "poly_size must be 1, 2, 4 or 8");
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

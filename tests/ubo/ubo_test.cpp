@@ -128,5 +128,5 @@ TEST(SceneLightingUboTests, LayoutACarriesBrightnessSeparately) {
   for (int c = 0; c < 3; ++c) EXPECT_EQ(ao.cell_ambient[c], bo.cell_ambient[c]);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight

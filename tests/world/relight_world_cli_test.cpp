@@ -121,4 +121,4 @@ TEST(RelightWorldCliTest, SyntheticJsonAndOutputFile) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL

@@ -232,5 +232,5 @@ TEST_F(RelightWorldTest, BadRecordIsAnErrorNamingTheBlock) {
   EXPECT_FALSE(relight_world(too_big, region_, noon_).ok());
 }
 
-}  // namespace
+}  // namespace ACLIGHT_TEST_LOCAL
 }  // namespace aclight
